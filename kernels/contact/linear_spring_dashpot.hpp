@@ -1,0 +1,115 @@
+#pragma once
+// Linear spring-dashpot contact with a Coulomb slider (Cundall & Strack 1979, Geotechnique
+// 29:47-65), the particle-particle and particle-wall law of paper Sec. 2.1 (Eqs. 1-2).
+//
+//   normal:      F_n = max(0, k_n delta - eta_n v_n) n          (clip: no attraction)
+//   tangential:  xi  <- rotate(xi) + v_t dt                      (spring stretch, history)
+//                F_t = -k_t xi - eta_t v_t,   |F_t| <= mu |F_n|   (slider; xi follows the cap)
+//   torque on i: T_i = (-r_i n) x F_t
+//
+// n points from j (or the wall) to i, delta = r_i + r_j - |x_i - x_j| > 0 in contact, v_rel is
+// the velocity of i's surface at the contact point relative to j's, v_n = v_rel . n and
+// v_t = v_rel - v_n n. The dashpot follows from the restitution coefficient e:
+//   zeta  = -ln e / sqrt(pi^2 + ln^2 e),   eta_n = 2 zeta sqrt(m_eff k_n),
+// exact for the unclipped linear model (shared/reference/linear_spring_dashpot.md; the same
+// mapping as LIGGGHTS normal_model_hooke). eta_t = tangential_damping * eta_n; LIGGGHTS uses
+// eta_t = eta_n ("tangential_damping on"), which is the default here.
+//
+// Units: SI. Valid for any positive stiffness; the time step must resolve the contact
+// (t_c = pi sqrt(m_eff/k_n) / sqrt(1 - zeta^2)); see integrate/time_step.hpp.
+#include <cmath>
+#include <numbers>
+
+#include "kernels/simd/ops.hpp"
+#include "kernels/vec3.hpp"
+
+namespace pollen {
+
+struct LinearSpringDashpot {
+  struct Params {
+    double k_n = 4.0;                 // normal stiffness [N/m]
+    double k_t = 4.0;                 // tangential stiffness [N/m]
+    double restitution = 0.9;         // normal restitution coefficient e in (0, 1]
+    double friction = 0.3;            // Coulomb coefficient mu
+    double tangential_damping = 1.0;  // eta_t / eta_n
+    bool clip_attraction = true;      // F_n >= 0 (no cohesion)
+  };
+
+  /// Damping ratio zeta of the normal dashpot that yields restitution e.
+  static double damping_ratio(double e) {
+    if (e >= 1.0) return 0.0;
+    const double l = std::log(e);
+    return -l / std::sqrt(std::numbers::pi * std::numbers::pi + l * l);
+  }
+
+  /// Prepared constants for the hot loop (derived once per run).
+  struct Coefficients {
+    double k_n, k_t, mu, clip;
+    double two_zeta_sqrt_kn;  // eta_n = two_zeta_sqrt_kn * sqrt(m_eff)
+    double tangential_damping;
+  };
+  static Coefficients prepare(const Params& p) {
+    return {p.k_n,
+            p.k_t,
+            p.friction,
+            p.clip_attraction ? 1.0 : 0.0,
+            2.0 * damping_ratio(p.restitution) * std::sqrt(p.k_n),
+            p.tangential_damping};
+  }
+
+  template <class T>
+  struct Result {
+    Vec3<T> force;   // on i [N]
+    Vec3<T> torque;  // on i about its centre [N m]
+  };
+
+  /// One contact from i's side. `in_contact` masks lanes with delta > 0; elsewhere the result
+  /// is zero and the history is reset (the contact ended). xi is read and written.
+  template <class T, class Mask>
+  static Result<T> evaluate(const Coefficients& c, const Mask& in_contact, const Vec3<T>& n,
+                            const T& delta, const T& m_eff, const T& r_i, const Vec3<T>& v_rel,
+                            Vec3<T>& xi, double dt) {
+    const T zero(0.0);
+    const T v_n = dot(v_rel, n);
+    const Vec3<T> v_t = v_rel - v_n * n;
+    const T eta_n = T(c.two_zeta_sqrt_kn) * simd::sqrt(m_eff);
+    const T eta_t = T(c.tangential_damping) * eta_n;
+
+    // Normal force magnitude; the clip keeps it non-negative (clip = 1) or not (clip = 0).
+    const T f_n_raw = T(c.k_n) * delta - eta_n * v_n;
+    const T f_n = simd::select(f_n_raw < zero, T(1.0 - c.clip) * f_n_raw, f_n_raw);
+
+    // Rotate the stored stretch into the current tangent plane, keeping its length, so that a
+    // rolling or rotating pair does not turn spring stretch into a normal force.
+    const T xi_len2 = dot(xi, xi);
+    Vec3<T> xi_t = xi - dot(xi, n) * n;
+    const T xi_t_len2 = dot(xi_t, xi_t);
+    const T keep = simd::select(xi_t_len2 > zero, simd::sqrt(xi_len2 / simd::select(xi_t_len2 > zero, xi_t_len2, T(1.0))), zero);
+    xi_t = keep * xi_t;
+    xi_t += T(dt) * v_t;
+
+    // Trial tangential force; the Coulomb slider caps it at mu |F_n| and moves the spring
+    // anchor so that the capped force is what the spring and dashpot give (LAMMPS
+    // pair gran/hooke/history does the same).
+    Vec3<T> f_t = -(T(c.k_t) * xi_t) - eta_t * v_t;
+    const T f_t_len2 = dot(f_t, f_t);
+    const T f_t_max = T(c.mu) * simd::select(f_n < zero, -f_n, f_n);
+    const auto slips = f_t_len2 > f_t_max * f_t_max;
+    const T scale = simd::select(slips, f_t_max / simd::sqrt(simd::select(slips, f_t_len2, T(1.0))), T(1.0));
+    f_t = scale * f_t;
+    const T inv_k_t = T(1.0 / c.k_t);
+    const Vec3<T> xi_slip = -(inv_k_t * (f_t + eta_t * v_t));
+    xi.x = simd::select(in_contact, simd::select(slips, xi_slip.x, xi_t.x), zero);
+    xi.y = simd::select(in_contact, simd::select(slips, xi_slip.y, xi_t.y), zero);
+    xi.z = simd::select(in_contact, simd::select(slips, xi_slip.z, xi_t.z), zero);
+
+    const Vec3<T> f = f_n * n + f_t;
+    const Vec3<T> torque = r_i * cross(f_t, n);  // (-r_i n) x F_t
+    return {{simd::select(in_contact, f.x, zero), simd::select(in_contact, f.y, zero),
+             simd::select(in_contact, f.z, zero)},
+            {simd::select(in_contact, torque.x, zero), simd::select(in_contact, torque.y, zero),
+             simd::select(in_contact, torque.z, zero)}};
+  }
+};
+
+}  // namespace pollen

@@ -1,0 +1,29 @@
+add_library(pollen_core STATIC
+  particles/particle_store.cpp
+  particles/radix_sort.cpp
+  particles/cell_list.cpp
+  dem/neighbour_list.cpp
+  dem/contact_pass.cpp
+  dem/integrate_pass.cpp
+  dem/dem_system.cpp
+  dem/energy.cpp
+  dem/workloads.cpp
+  dem/layer_generator.cpp
+  io/case_file.cpp
+  io/dem_case.cpp
+  io/lammps_data.cpp
+  util/state_hash.cpp
+  util/peak_rss.cpp
+)
+target_link_libraries(pollen_core
+  PUBLIC pollen_kernels TBB::tbb tomlplusplus::tomlplusplus
+  PRIVATE fmt::fmt)
+target_compile_options(pollen_core PRIVATE -Wall -Wextra)
+
+add_executable(pollen
+  cli/main.cpp
+  cli/bench_dem_command.cpp
+  cli/run_command.cpp
+)
+target_link_libraries(pollen PRIVATE pollen_core CLI11::CLI11 fmt::fmt)
+target_compile_options(pollen PRIVATE -Wall -Wextra)

@@ -1,0 +1,15 @@
+#pragma once
+#include "kernels/contact/linear_spring_dashpot.hpp"
+#include "src/dem/box_walls.hpp"
+#include "src/dem/neighbour_list.hpp"
+#include "src/particles/particle_store.hpp"
+
+namespace pollen {
+
+/// Contact forces and torques on every particle from its neighbour-list partners (particles
+/// and walls), written to p.f*, p.t*; updates the tangential history in `nl`. Parallel over
+/// particles; each particle sums its own contacts in slot order.
+void contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
+                  const LinearSpringDashpot::Coefficients& law, double dt);
+
+}  // namespace pollen

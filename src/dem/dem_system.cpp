@@ -1,0 +1,118 @@
+#include "src/dem/dem_system.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "src/dem/contact_pass.hpp"
+#include "src/dem/integrate_pass.hpp"
+
+namespace pollen {
+
+DemSystem::DemSystem(const DemConfig& config, ParticleStore particles)
+    : m_config(config), m_law(LinearSpringDashpot::prepare(config.contact)), m_p(std::move(particles)) {
+  if (!(m_config.dt > 0.0)) throw std::invalid_argument("dem time step must be positive");
+  if (!(m_config.skin >= 0.0)) throw std::invalid_argument("neighbour skin must be >= 0");
+  m_p.resize(m_p.size());
+  rebuild();
+}
+
+void DemSystem::remove(const std::vector<std::uint8_t>& mask) {
+  if (mask.size() != m_p.size()) throw std::invalid_argument("removal mask has the wrong size");
+  m_removed = mask;
+  m_force_rebuild = true;
+}
+
+void DemSystem::prepare_neighbours() {
+  if (m_force_rebuild || m_moved_bound > 0.5 * m_config.skin) rebuild();
+}
+
+void DemSystem::compute_forces() {
+  contact_pass(m_p, m_list, m_config.box, m_law, m_config.dt);
+}
+
+void DemSystem::integrate() {
+  const double v_max = integrate_pass(m_p, body_acceleration(), m_config.dt);
+  m_moved_bound += v_max * m_config.dt;
+  ++m_steps;
+}
+
+void DemSystem::rebuild() {
+  const std::size_t n_old = m_p.size();
+  const double r_max = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, n_old, 1 << 14), 0.0,
+      [&](const auto& r, double m) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i) m = std::max(m, double(m_p.radius[i]));
+        return m;
+      },
+      [](double a, double b) { return std::max(a, b); });
+  const CellGrid grid = CellGrid::over_box(m_config.box, std::max(2.0 * r_max + m_config.skin, 1e-12));
+  const bool removing = m_removed.size() == n_old;
+
+  m_keys.resize(n_old);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n_old, 1 << 14), [&](const auto& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) {
+      m_keys[i] = removing && m_removed[i] ? grid.cell_count() : grid.key_of(m_p.x[i], m_p.y[i], m_p.z[i]);
+    }
+  });
+  m_cells.sort(grid, m_keys);
+  const auto& order = m_cells.order();
+  const std::size_t n = m_cells.live_count();
+
+  m_new_of_old.assign(n_old, kRemoved);
+  for (std::size_t i = 0; i < n; ++i) m_new_of_old[order[i]] = static_cast<std::uint32_t>(i);
+
+  auto permute = [&](auto& column, auto& tmp) {
+    tmp.resize(n);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1 << 14), [&](const auto& r) {
+      for (std::size_t i = r.begin(); i != r.end(); ++i) tmp[i] = column[order[i]];
+    });
+    column.swap(tmp);
+  };
+  m_p.for_each_state_column([&](auto& column) {
+    using V = typename std::decay_t<decltype(column)>::value_type;
+    if constexpr (std::is_same_v<V, double>) {
+      permute(column, m_permute_tmp_d);
+    } else if constexpr (std::is_same_v<V, float>) {
+      permute(column, m_permute_tmp_f);
+    } else {
+      permute(column, m_permute_tmp_u);
+    }
+  });
+  for (auto* c : {&m_p.fx, &m_p.fy, &m_p.fz, &m_p.tx, &m_p.ty, &m_p.tz}) c->resize(n);
+
+  std::swap(m_old_list, m_list);
+  build_neighbour_list(m_p, m_cells, m_config.box, m_config.skin, m_old_list, order, m_new_of_old,
+                       m_list, m_build_scratch);
+  m_removed.clear();
+  m_moved_bound = 0.0;
+  m_force_rebuild = false;
+  ++m_rebuilds;
+}
+
+std::size_t DemSystem::pair_contacts() const {
+  const auto n = static_cast<std::uint32_t>(m_p.size());
+  std::size_t slots = 0;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    for (std::uint32_t s = m_list.offsets[i]; s < m_list.offsets[i + 1]; ++s) {
+      const std::uint32_t j = m_list.partner[s];
+      if (j >= n) continue;
+      const double dx = m_p.x[i] - m_p.x[j], dy = m_p.y[i] - m_p.y[j], dz = m_p.z[i] - m_p.z[j];
+      const double reach = double(m_p.radius[i]) + double(m_p.radius[j]);
+      if (dx * dx + dy * dy + dz * dz < reach * reach) ++slots;
+    }
+  }
+  return slots / 2;
+}
+
+std::size_t DemSystem::bytes() const {
+  return m_p.bytes() + m_cells.bytes() + m_list.bytes() + m_old_list.bytes() + m_keys.capacity() * 8 +
+         m_new_of_old.capacity() * 4 + m_permute_tmp_d.capacity() * 8 +
+         m_permute_tmp_f.capacity() * 4 + m_permute_tmp_u.capacity() * 4;
+}
+
+}  // namespace pollen

@@ -1,0 +1,87 @@
+#pragma once
+// The DEM time step, one named call per stage:
+//   prepare_neighbours()  re-sort particles by cell and rebuild the neighbour list when some
+//                         particle may have moved half the skin since the last build
+//   compute_forces()      contact forces and torques (particles and walls)
+//   integrate()           leapfrog kick and drift under contacts + gravity + frame force
+#include <cstdint>
+#include <vector>
+
+#include "kernels/contact/linear_spring_dashpot.hpp"
+#include "kernels/vec3.hpp"
+#include "src/dem/box_walls.hpp"
+#include "src/dem/neighbour_list.hpp"
+#include "src/particles/cell_list.hpp"
+#include "src/particles/particle_store.hpp"
+
+namespace pollen {
+
+struct DemConfig {
+  LinearSpringDashpot::Params contact;
+  double dt = 3.7e-6;                                 // [s]
+  Vec3<double> gravity{0.0, 0.0, -9.8};               // [m/s^2]
+  Vec3<double> frame_acceleration{0.0, 0.0, 0.0};     // of the box [m/s^2]; body force -m a
+  double skin = 17.5e-6;                              // neighbour-list skin [m]
+  BoxWalls box;
+};
+
+class DemSystem {
+ public:
+  DemSystem(const DemConfig& config, ParticleStore particles);
+
+  void step() {
+    prepare_neighbours();
+    compute_forces();
+    integrate();
+  }
+  void prepare_neighbours();
+  void compute_forces();
+  void integrate();
+
+  /// Marks particles for removal (e.g. through an outlet); they leave at the next step's
+  /// re-sort, which keeps the order of the others deterministic.
+  void remove(const std::vector<std::uint8_t>& mask);
+
+  /// Uniform acceleration felt by every particle besides contacts: g - a_frame.
+  Vec3<double> body_acceleration() const {
+    return m_config.gravity - m_config.frame_acceleration;
+  }
+  void set_frame_acceleration(const Vec3<double>& a) { m_config.frame_acceleration = a; }
+
+  const DemConfig& config() const { return m_config; }
+  const LinearSpringDashpot::Coefficients& law() const { return m_law; }
+  ParticleStore& particles() { return m_p; }
+  const ParticleStore& particles() const { return m_p; }
+  const NeighbourList& neighbours() const { return m_list; }
+  NeighbourList& neighbours() { return m_list; }
+  std::uint64_t steps() const { return m_steps; }
+  double time() const { return static_cast<double>(m_steps) * m_config.dt; }
+  std::uint64_t rebuilds() const { return m_rebuilds; }
+
+  /// Particle pairs with positive overlap now (each pair once).
+  std::size_t pair_contacts() const;
+  /// Bytes held by particles, cell list and neighbour list (capacities).
+  std::size_t bytes() const;
+
+ private:
+  void rebuild();
+
+  DemConfig m_config;
+  LinearSpringDashpot::Coefficients m_law;
+  ParticleStore m_p;
+  CellList m_cells;
+  NeighbourList m_list, m_old_list;
+  NeighbourBuildScratch m_build_scratch;
+  std::vector<std::uint64_t> m_keys;
+  std::vector<std::uint32_t> m_new_of_old;
+  std::vector<std::uint8_t> m_removed;
+  Column<double> m_permute_tmp_d;
+  Column<float> m_permute_tmp_f;
+  Column<std::uint32_t> m_permute_tmp_u;
+  double m_moved_bound = 0.0;  // bound on any particle's displacement since the last build [m]
+  bool m_force_rebuild = true;
+  std::uint64_t m_steps = 0;
+  std::uint64_t m_rebuilds = 0;
+};
+
+}  // namespace pollen

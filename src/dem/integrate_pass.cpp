@@ -1,0 +1,47 @@
+#include "src/dem/integrate_pass.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "kernels/integrate/leapfrog.hpp"
+#include "kernels/simd/lanes.hpp"
+
+namespace pollen {
+
+double integrate_pass(ParticleStore& p, const Vec3<double>& g, double dt) {
+  constexpr std::size_t W = simd::kWidth;
+  const std::size_t n = p.size();
+  const std::size_t blocks = (n + W - 1) / W;  // split on batch boundaries only
+  const double max_speed2 = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, blocks, 512), 0.0,
+      [&](const auto& r, double acc) {
+        simd::for_each_lane(r.begin() * W, std::min(r.end() * W, n), [&](auto lane) {
+          using T = decltype(lane.load(p.x.data()));
+          const T inv_m = lane.load(p.inv_mass.data());
+          const T vx = kick(lane.load(p.vx.data()), lane.load(p.fx.data()), inv_m, T(g.x), dt);
+          const T vy = kick(lane.load(p.vy.data()), lane.load(p.fy.data()), inv_m, T(g.y), dt);
+          const T vz = kick(lane.load(p.vz.data()), lane.load(p.fz.data()), inv_m, T(g.z), dt);
+          lane.store(p.vx.data(), vx);
+          lane.store(p.vy.data(), vy);
+          lane.store(p.vz.data(), vz);
+          lane.store(p.x.data(), drift(lane.load(p.x.data()), vx, dt));
+          lane.store(p.y.data(), drift(lane.load(p.y.data()), vy, dt));
+          lane.store(p.z.data(), drift(lane.load(p.z.data()), vz, dt));
+          const T inv_i = inverse_inertia(inv_m, lane.load(p.radius.data()));
+          const T zero(0.0);
+          lane.store(p.wx.data(), kick(lane.load(p.wx.data()), lane.load(p.tx.data()), inv_i, zero, dt));
+          lane.store(p.wy.data(), kick(lane.load(p.wy.data()), lane.load(p.ty.data()), inv_i, zero, dt));
+          lane.store(p.wz.data(), kick(lane.load(p.wz.data()), lane.load(p.tz.data()), inv_i, zero, dt));
+          const T speed2 = vx * vx + vy * vy + vz * vz;
+          acc = std::max(acc, simd::lane_max(speed2));
+        });
+        return acc;
+      },
+      [](double a, double b) { return std::max(a, b); });
+  return std::sqrt(max_speed2);
+}
+
+}  // namespace pollen

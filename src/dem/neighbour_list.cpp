@@ -1,0 +1,117 @@
+#include "src/dem/neighbour_list.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+
+namespace pollen {
+
+std::size_t NeighbourList::bytes() const {
+  return offsets.capacity() * 4 + partner.capacity() * 4 +
+         (xi_x.capacity() + xi_y.capacity() + xi_z.capacity()) * 4;
+}
+
+void NeighbourList::clear_history() {
+  std::fill(xi_x.begin(), xi_x.end(), 0.0f);
+  std::fill(xi_y.begin(), xi_y.end(), 0.0f);
+  std::fill(xi_z.begin(), xi_z.end(), 0.0f);
+}
+
+namespace {
+constexpr std::size_t kCellsPerChunk = 512;
+
+// Appends to `partners` the neighbours of particle i found in the given rows, then its walls.
+void find_partners(const ParticleStore& p, std::uint32_t i, const CellList::RowCursor::Range* rows,
+                   unsigned row_count, const BoxWalls& walls, double skin,
+                   std::vector<std::uint32_t>& partners, std::uint32_t n) {
+  const double xi = p.x[i], yi = p.y[i], zi = p.z[i];
+  const double reach_i = double(p.radius[i]) + skin;
+  for (unsigned r = 0; r < row_count; ++r) {
+    for (std::uint32_t j = rows[r].begin; j < rows[r].end; ++j) {
+      const double dx = xi - p.x[j], dy = yi - p.y[j], dz = zi - p.z[j];
+      const double reach = reach_i + double(p.radius[j]);
+      if (dx * dx + dy * dy + dz * dz < reach * reach && j != i) partners.push_back(j);
+    }
+  }
+  const double pos[3] = {xi, yi, zi};
+  for (unsigned w = 0; w < BoxWalls::kCount; ++w) {
+    if (walls.gap(w, pos[BoxWalls::axis(w)]) < reach_i) partners.push_back(n + w);
+  }
+}
+}  // namespace
+
+void build_neighbour_list(const ParticleStore& p, const CellList& cells, const BoxWalls& walls,
+                          double skin, const NeighbourList& old,
+                          const std::vector<std::uint32_t>& old_of_new,
+                          const std::vector<std::uint32_t>& new_of_old, NeighbourList& out,
+                          NeighbourBuildScratch& scratch) {
+  const auto n = static_cast<std::uint32_t>(cells.live_count());
+  const std::size_t n_cells = cells.occupied_cells();
+  const std::size_t chunks = (n_cells + kCellsPerChunk - 1) / kCellsPerChunk;
+  scratch.chunk_partners.resize(chunks);
+  out.offsets.assign(std::size_t{n} + 1, 0);
+
+  // Pass 1: partners per chunk of cells (each chunk's particles are contiguous).
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const auto& r) {
+    std::array<CellList::RowCursor::Range, 9> rows;
+    for (std::size_t ch = r.begin(); ch != r.end(); ++ch) {
+      auto& partners = scratch.chunk_partners[ch];
+      partners.clear();
+      const std::size_t c_end = std::min(n_cells, (ch + 1) * kCellsPerChunk);
+      CellList::RowCursor cursor(cells, ch * kCellsPerChunk);
+      for (std::size_t c = ch * kCellsPerChunk; c < c_end; ++c) {
+        const unsigned row_count = cursor.rows(c, rows);
+        for (std::uint32_t i = cells.cell_begin(c); i < cells.cell_end(c); ++i) {
+          const std::size_t before = partners.size();
+          find_partners(p, i, rows.data(), row_count, walls, skin, partners, n);
+          out.offsets[i + 1] = static_cast<std::uint32_t>(partners.size() - before);
+        }
+      }
+    }
+  });
+  for (std::size_t i = 0; i < n; ++i) out.offsets[i + 1] += out.offsets[i];
+  const std::size_t slots = out.offsets[n];
+  out.partner.resize(slots);
+  out.xi_x.resize(slots);
+  out.xi_y.resize(slots);
+  out.xi_z.resize(slots);
+
+  // Pass 2: copy partners into place and carry the history over from the old list.
+  const auto n_old = static_cast<std::uint32_t>(old.particles());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const auto& r) {
+    for (std::size_t ch = r.begin(); ch != r.end(); ++ch) {
+      const auto& partners = scratch.chunk_partners[ch];
+      if (partners.empty()) continue;
+      const std::uint32_t first = cells.cell_begin(ch * kCellsPerChunk);
+      std::copy(partners.begin(), partners.end(), out.partner.begin() + out.offsets[first]);
+    }
+  });
+  tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, n, 4096), [&](const auto& r) {
+    for (std::uint32_t i = r.begin(); i != r.end(); ++i) {
+      const std::uint32_t s_begin = out.offsets[i], s_end = out.offsets[i + 1];
+      for (std::uint32_t s = s_begin; s < s_end; ++s) {
+        out.xi_x[s] = out.xi_y[s] = out.xi_z[s] = 0.0f;
+      }
+      if (n_old == 0 || old_of_new.empty()) continue;
+      const std::uint32_t o = old_of_new[i];
+      for (std::uint32_t t = old.offsets[o]; t < old.offsets[o + 1]; ++t) {
+        if (old.xi_x[t] == 0.0f && old.xi_y[t] == 0.0f && old.xi_z[t] == 0.0f) continue;
+        const std::uint32_t q_old = old.partner[t];
+        const std::uint32_t q =
+            q_old < n_old ? new_of_old[q_old] : n + (q_old - n_old);  // walls keep their number
+        if (q == kRemoved) continue;
+        for (std::uint32_t s = s_begin; s < s_end; ++s) {
+          if (out.partner[s] == q) {
+            out.xi_x[s] = old.xi_x[t];
+            out.xi_y[s] = old.xi_y[t];
+            out.xi_z[s] = old.xi_z[t];
+            break;
+          }
+        }
+      }
+    }
+  });
+}
+
+}  // namespace pollen

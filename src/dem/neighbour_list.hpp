@@ -1,0 +1,49 @@
+#pragma once
+// Verlet neighbour list with contact history, in CSR form over the cell-sorted particles.
+// Slot s of particle i holds a partner p = partner[s]: p < n is a particle, p >= n is box wall
+// p - n. Partners come in ascending order, so the walls are last. Every pair appears in the
+// lists of both particles (full list): each particle gathers its own force, in a fixed order,
+// without atomics, which makes the result independent of the thread count.
+//
+// The list holds every partner closer than r_i + r_j + skin at build time; it stays valid
+// until some particle may have moved skin / 2 (DemSystem tracks a bound on that).
+//
+// xi is the tangential spring stretch of the contact seen from i [m]. It is float: the
+// stretch needs precision relative to itself (its per-step increments in a resolved contact
+// are above 1e-3 of it), not relative to the box as positions do.
+#include <cstdint>
+#include <vector>
+
+#include "src/dem/box_walls.hpp"
+#include "src/particles/cell_list.hpp"
+#include "src/particles/particle_store.hpp"
+
+namespace pollen {
+
+struct NeighbourList {
+  std::vector<std::uint32_t> offsets;  // size n + 1
+  std::vector<std::uint32_t> partner;
+  std::vector<float> xi_x, xi_y, xi_z;  // tangential spring stretch [m]
+
+  std::size_t particles() const { return offsets.empty() ? 0 : offsets.size() - 1; }
+  std::size_t slots() const { return partner.size(); }
+  std::size_t bytes() const;
+  void clear_history();
+};
+
+struct NeighbourBuildScratch {
+  std::vector<std::vector<std::uint32_t>> chunk_partners;
+};
+
+/// Builds `out` for the cell-sorted particles `p` (binned in `cells`), carrying the tangential
+/// history over from `old`, the list of the previous particle order. `old_of_new[i]` is the
+/// previous index of particle i; `new_of_old[o]` the new index of previous particle o, or
+/// kRemoved. Pairs absent from `old` start with zero stretch.
+inline constexpr std::uint32_t kRemoved = 0xffffffffu;
+void build_neighbour_list(const ParticleStore& p, const CellList& cells, const BoxWalls& walls,
+                          double skin, const NeighbourList& old,
+                          const std::vector<std::uint32_t>& old_of_new,
+                          const std::vector<std::uint32_t>& new_of_old, NeighbourList& out,
+                          NeighbourBuildScratch& scratch);
+
+}  // namespace pollen

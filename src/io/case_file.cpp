@@ -1,0 +1,219 @@
+#include "src/io/case_file.hpp"
+
+#include <fmt/format.h>
+
+#include <sstream>
+
+namespace pollen {
+
+namespace {
+std::vector<std::string> split_key(const std::string& key) {
+  std::vector<std::string> parts;
+  std::string part;
+  std::istringstream in(key);
+  while (std::getline(in, part, '.')) parts.push_back(part);
+  return parts;
+}
+
+std::string type_name(const toml::node& n) {
+  std::ostringstream out;
+  out << n.type();
+  return out.str();
+}
+
+void collect_keys(const toml::table& t, const std::string& prefix, std::vector<std::string>& out) {
+  for (const auto& [k, v] : t) {
+    const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    if (const auto* sub = v.as_table()) {
+      collect_keys(*sub, key, out);
+    } else {
+      out.push_back(key);
+    }
+  }
+}
+}  // namespace
+
+CaseFile CaseFile::load(const std::string& path) {
+  try {
+    CaseFile c;
+    c.m_name = path;
+    c.m_table = toml::parse_file(path);
+    return c;
+  } catch (const toml::parse_error& e) {
+    throw CaseError(fmt::format("{}:{}: {}", path, e.source().begin.line, e.description()));
+  }
+}
+
+CaseFile CaseFile::parse(const std::string& text, const std::string& name) {
+  try {
+    CaseFile c;
+    c.m_name = name;
+    c.m_table = toml::parse(text, name);
+    return c;
+  } catch (const toml::parse_error& e) {
+    throw CaseError(fmt::format("{}:{}: {}", name, e.source().begin.line, e.description()));
+  }
+}
+
+void CaseFile::fail(const std::string& key, const std::string& message) const {
+  const toml::node* n = find(key);
+  const auto line = n ? n->source().begin.line : 0;
+  if (line > 0) throw CaseError(fmt::format("{}:{}: key '{}': {}", m_name, line, key, message));
+  throw CaseError(fmt::format("{}: key '{}': {}", m_name, key, message));
+}
+
+const toml::node* CaseFile::find(const std::string& key) const {
+  const toml::node* node = &m_table;
+  for (const auto& part : split_key(key)) {
+    const auto* t = node->as_table();
+    if (!t) return nullptr;
+    node = t->get(part);
+    if (!node) return nullptr;
+  }
+  return node;
+}
+
+bool CaseFile::has(const std::string& key) const { return find(key) != nullptr; }
+
+void CaseFile::set(const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw CaseError(fmt::format("--set '{}': expected key.path=value", assignment));
+  const std::string key = assignment.substr(0, eq);
+  const std::string text = assignment.substr(eq + 1);
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + text);
+  } catch (const toml::parse_error&) {
+    parsed = toml::table{{"v", text}};  // a bare word: a string
+  }
+  const auto parts = split_key(key);
+  toml::table* t = &m_table;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    auto* next = t->get(parts[i]);
+    if (!next) {
+      t->insert(parts[i], toml::table{});
+      next = t->get(parts[i]);
+    }
+    t = next->as_table();
+    if (!t) throw CaseError(fmt::format("--set '{}': '{}' is not a table", assignment, parts[i]));
+  }
+  t->insert_or_assign(parts.back(), *parsed.get("v"));
+}
+
+void CaseFile::record(const std::string& key, toml::node&& value) {
+  m_used.insert(key);
+  const auto parts = split_key(key);
+  toml::table* t = &m_resolved;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    if (!t->get(parts[i])) t->insert(parts[i], toml::table{});
+    t = t->get(parts[i])->as_table();
+  }
+  t->insert_or_assign(parts.back(), std::move(value));
+}
+
+double CaseFile::number(const std::string& key, std::optional<double> fallback, double lo, double hi) {
+  const toml::node* n = find(key);
+  double v;
+  if (!n) {
+    if (!fallback) fail(key, "missing (a number is required)");
+    v = *fallback;
+  } else if (auto d = n->value_exact<double>()) {
+    v = *d;
+  } else if (auto i = n->value_exact<std::int64_t>()) {
+    v = static_cast<double>(*i);
+  } else {
+    fail(key, "expected a number, found " + type_name(*n));
+  }
+  if (!(v >= lo && v <= hi)) fail(key, fmt::format("value {} out of range [{}, {}]", v, lo, hi));
+  record(key, toml::value<double>(v));
+  return v;
+}
+
+std::int64_t CaseFile::integer(const std::string& key, std::optional<std::int64_t> fallback,
+                               std::int64_t lo, std::int64_t hi) {
+  const toml::node* n = find(key);
+  std::int64_t v;
+  if (!n) {
+    if (!fallback) fail(key, "missing (an integer is required)");
+    v = *fallback;
+  } else if (auto i = n->value_exact<std::int64_t>()) {
+    v = *i;
+  } else {
+    fail(key, "expected an integer");
+  }
+  if (v < lo || v > hi) fail(key, fmt::format("value {} out of range [{}, {}]", v, lo, hi));
+  record(key, toml::value<std::int64_t>(v));
+  return v;
+}
+
+bool CaseFile::boolean(const std::string& key, std::optional<bool> fallback) {
+  const toml::node* n = find(key);
+  bool v;
+  if (!n) {
+    if (!fallback) fail(key, "missing (true or false is required)");
+    v = *fallback;
+  } else if (auto b = n->value_exact<bool>()) {
+    v = *b;
+  } else {
+    fail(key, "expected true or false");
+  }
+  record(key, toml::value<bool>(v));
+  return v;
+}
+
+std::string CaseFile::string(const std::string& key, std::optional<std::string> fallback) {
+  const toml::node* n = find(key);
+  std::string v;
+  if (!n) {
+    if (!fallback) fail(key, "missing (a string is required)");
+    v = *fallback;
+  } else if (auto s = n->value_exact<std::string>()) {
+    v = *s;
+  } else {
+    fail(key, "expected a string");
+  }
+  record(key, toml::value<std::string>(v));
+  return v;
+}
+
+std::array<double, 3> CaseFile::vec3(const std::string& key,
+                                     std::optional<std::array<double, 3>> fallback) {
+  const toml::node* n = find(key);
+  std::array<double, 3> v{};
+  if (!n) {
+    if (!fallback) fail(key, "missing (an array of 3 numbers is required)");
+    v = *fallback;
+  } else {
+    const auto* a = n->as_array();
+    if (!a || a->size() != 3) fail(key, "expected an array of 3 numbers");
+    for (std::size_t i = 0; i < 3; ++i) {
+      const auto& e = (*a)[i];
+      if (auto d = e.value_exact<double>()) {
+        v[i] = *d;
+      } else if (auto k = e.value_exact<std::int64_t>()) {
+        v[i] = static_cast<double>(*k);
+      } else {
+        fail(key, "expected an array of 3 numbers");
+      }
+    }
+  }
+  record(key, toml::array{v[0], v[1], v[2]});
+  return v;
+}
+
+void CaseFile::reject_unknown_keys() const {
+  std::vector<std::string> keys;
+  collect_keys(m_table, "", keys);
+  for (const auto& k : keys) {
+    if (!m_used.count(k)) fail(k, "unknown key (misspelt, or not used by this kind of case)");
+  }
+}
+
+std::string CaseFile::resolved_toml() const {
+  std::ostringstream out;
+  out << m_resolved;
+  return out.str();
+}
+
+}  // namespace pollen

@@ -1,0 +1,61 @@
+#pragma once
+// A TOML case file with strict key checking. Every key the solver reads is looked up through
+// this class; keys present in the file but never read are errors (a typo must not silently
+// run the wrong physics). Errors name the file, the line and the dotted key.
+#include <array>
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <toml++/toml.h>
+
+namespace pollen {
+
+class CaseError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class CaseFile {
+ public:
+  /// Parses `path`; a syntax error throws CaseError with its line.
+  static CaseFile load(const std::string& path);
+  static CaseFile parse(const std::string& text, const std::string& name);
+
+  /// Applies a command-line override "a.b.c=value"; the value is parsed as TOML (so 1e-6,
+  /// true, [0, 0, 1] and "text" work; a bare word is taken as a string).
+  void set(const std::string& assignment);
+
+  double number(const std::string& key, std::optional<double> fallback = std::nullopt,
+                double lo = -1e308, double hi = 1e308);
+  std::int64_t integer(const std::string& key, std::optional<std::int64_t> fallback = std::nullopt,
+                       std::int64_t lo = INT64_MIN, std::int64_t hi = INT64_MAX);
+  bool boolean(const std::string& key, std::optional<bool> fallback = std::nullopt);
+  std::string string(const std::string& key, std::optional<std::string> fallback = std::nullopt);
+  std::array<double, 3> vec3(const std::string& key,
+                             std::optional<std::array<double, 3>> fallback = std::nullopt);
+  bool has(const std::string& key) const;
+
+  /// Throws CaseError naming the first key that was never read.
+  void reject_unknown_keys() const;
+
+  /// The case with every value read (defaults filled in), as TOML text.
+  std::string resolved_toml() const;
+  const std::string& name() const { return m_name; }
+
+  /// Error for `key` with the file and line prefix.
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+
+ private:
+  const toml::node* find(const std::string& key) const;
+  void record(const std::string& key, toml::node&& value);
+
+  std::string m_name;
+  toml::table m_table;
+  toml::table m_resolved;
+  std::set<std::string> m_used;
+};
+
+}  // namespace pollen

@@ -1,0 +1,60 @@
+#include "src/io/dem_case.hpp"
+
+#include <fmt/format.h>
+
+#include "kernels/integrate/time_step.hpp"
+
+namespace pollen {
+
+DemCase read_dem_case(CaseFile& f) {
+  DemCase c;
+  c.description = f.string("case.description", "");
+  const auto lo = f.vec3("box.lo", std::array<double, 3>{0.0, 0.0, 0.0});
+  const auto hi = f.vec3("box.hi");
+  for (int a = 0; a < 3; ++a) {
+    if (!(hi[a] > lo[a])) f.fail("box.hi", "must exceed box.lo on every axis");
+  }
+  c.config.box.lo = lo;
+  c.config.box.hi = hi;
+
+  const double d = f.number("particles.diameter", std::nullopt, 1e-9, 1.0);
+  const double rho = f.number("particles.density", std::nullopt, 1e-3, 1e6);
+  c.layer.diameter = d;
+  c.layer.density = rho;
+  c.layer.lo = f.vec3("particles.layer.lo", lo);
+  c.layer.hi = f.vec3("particles.layer.hi");
+  c.layer.solid_fraction = f.number("particles.layer.solid_fraction", std::nullopt, 1e-9, 0.30);
+  c.layer.seed = static_cast<std::uint64_t>(f.integer("particles.layer.seed", 1, 0));
+  c.layer.max_particles = static_cast<std::size_t>(f.integer("particles.layer.max_particles", 0, 0));
+  for (int a = 0; a < 3; ++a) {
+    if (c.layer.lo[a] < lo[a] || c.layer.hi[a] > hi[a] || !(c.layer.hi[a] > c.layer.lo[a]))
+      f.fail("particles.layer.hi", "the layer region must lie inside the box");
+  }
+
+  auto& k = c.config.contact;
+  k.k_n = f.number("contact.k_n", std::nullopt, 1e-12, 1e12);
+  k.k_t = f.number("contact.k_t", k.k_n, 0.0, 1e12);
+  k.restitution = f.number("contact.restitution", std::nullopt, 1e-6, 1.0);
+  k.friction = f.number("contact.friction", std::nullopt, 0.0, 10.0);
+  k.tangential_damping = f.number("contact.tangential_damping", 1.0, 0.0, 10.0);
+  k.clip_attraction = f.boolean("contact.clip_attraction", true);
+
+  const auto g = f.vec3("body.gravity", std::array<double, 3>{0.0, 0.0, -9.8});
+  const auto a = f.vec3("body.frame_acceleration", std::array<double, 3>{0.0, 0.0, 0.0});
+  c.config.gravity = {g[0], g[1], g[2]};
+  c.config.frame_acceleration = {a[0], a[1], a[2]};
+
+  c.config.dt = f.number("time.dt", std::nullopt, 1e-15, 1.0);
+  c.t_end = f.number("time.t_end", std::nullopt, 0.0, 1e6);
+  c.config.skin = f.number("dem.skin", 0.25 * d, 0.0, 10.0 * d);
+  c.max_dt_over_tsuji = f.number("dem.max_dt_over_tsuji", 1.0, 1e-6, 100.0);
+  c.dt_tsuji = tsuji_time_step(sphere_mass(d, rho), k.k_n);
+  if (c.config.dt > c.max_dt_over_tsuji * c.dt_tsuji) {
+    f.fail("time.dt", fmt::format("{:.4g} s exceeds {} x the Tsuji bound (paper Eq. 6) {:.4g} s; raise "
+                                  "dem.max_dt_over_tsuji to allow it",
+                                  c.config.dt, c.max_dt_over_tsuji, c.dt_tsuji));
+  }
+  return c;
+}
+
+}  // namespace pollen

@@ -1,0 +1,86 @@
+#pragma once
+// Sorted cell list over a compressed (hashed) cell index. Cells are cubes of side h >= the
+// largest contact distance; a cell's key is its linear index (x fastest) in the virtual grid
+// over the box. Only occupied cells are stored, as a sorted key array with CSR offsets into
+// the cell-sorted particles: for 26.7 million 70 um particles in the paper's box the virtual
+// grid has 3.7e9 cells, which a dense array could not hold, while this needs 12 bytes per
+// occupied cell at most.
+//
+// Neighbour rows: the 27 neighbours of a cell are 9 runs of 3 consecutive keys ("rows" along
+// x), so each row is one contiguous range of sorted particles, found by a cursor that only
+// moves forward as the cells are visited in key order.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "src/dem/box_walls.hpp"
+#include "src/particles/radix_sort.hpp"
+
+namespace pollen {
+
+struct CellGrid {
+  std::array<double, 3> origin{};
+  double inv_h = 1.0;
+  std::array<std::uint64_t, 3> dims{1, 1, 1};
+
+  static CellGrid over_box(const BoxWalls& box, double cell_size);
+  std::uint64_t cell_count() const { return dims[0] * dims[1] * dims[2]; }
+  std::uint64_t coord(unsigned axis, double p) const {
+    const double c = (p - origin[axis]) * inv_h;
+    if (!(c > 0.0)) return 0;  // also catches NaN
+    const auto k = static_cast<std::uint64_t>(c);
+    return k < dims[axis] ? k : dims[axis] - 1;
+  }
+  std::uint64_t key(std::uint64_t ix, std::uint64_t iy, std::uint64_t iz) const {
+    return (iz * dims[1] + iy) * dims[0] + ix;
+  }
+  std::uint64_t key_of(double px, double py, double pz) const {
+    return key(coord(0, px), coord(1, py), coord(2, pz));
+  }
+  /// Number of bits needed for keys in [0, cell_count()] (cell_count() itself marks removed
+  /// particles, which then sort to the end).
+  unsigned key_bits() const;
+};
+
+class CellList {
+ public:
+  /// Sorts particle keys; `order[new] = old` gives the cell order of the particles. Keys equal
+  /// to grid.cell_count() mark particles to drop: they come last and are not binned.
+  void sort(const CellGrid& grid, std::vector<std::uint64_t>& keys);
+
+  const std::vector<std::uint32_t>& order() const { return m_order; }
+  std::size_t live_count() const { return m_live; }
+  const CellGrid& grid() const { return m_grid; }
+  std::size_t occupied_cells() const { return m_cell_key.size(); }
+  std::uint64_t cell_key(std::size_t c) const { return m_cell_key[c]; }
+  std::uint32_t cell_begin(std::size_t c) const { return m_cell_begin[c]; }
+  std::uint32_t cell_end(std::size_t c) const { return m_cell_begin[c + 1]; }
+  std::size_t bytes() const;
+
+  /// Particle ranges of the (up to) 9 neighbour rows of successive cells. Construct at the
+  /// first cell of a chunk, then call rows() for cells in ascending order.
+  class RowCursor {
+   public:
+    struct Range {
+      std::uint32_t begin, end;
+    };
+    RowCursor(const CellList& cells, std::size_t first_cell);
+    /// Fills up to 9 non-empty ranges for cell c; returns their count.
+    unsigned rows(std::size_t c, std::array<Range, 9>& out);
+
+   private:
+    const CellList& m_cells;
+    std::array<std::size_t, 9> m_lo{};  // per row: first occupied cell with key >= row start
+  };
+
+ private:
+  CellGrid m_grid;
+  std::vector<std::uint32_t> m_order;
+  std::vector<std::uint64_t> m_cell_key;
+  std::vector<std::uint32_t> m_cell_begin;
+  std::size_t m_live = 0;
+  RadixSortScratch m_scratch;
+  std::vector<std::uint32_t> m_chunk_counts;
+};
+
+}  // namespace pollen
