@@ -1,1 +1,30 @@
+find_package(GTest CONFIG REQUIRED)
+include(GoogleTest)
 
+# pollen_test(<name> LABEL <area> SOURCES <files...>): one GoogleTest executable per area
+# file group; every test carries the CTest label of its area so `ctest -L dem` runs one area.
+function(pollen_test name)
+  cmake_parse_arguments(T "" "LABEL;TIMEOUT" "SOURCES" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE pollen_core fmt::fmt GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    POLLEN_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/../shared/reference"
+    POLLEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 600)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+pollen_test(test_dem_unit LABEL dem SOURCES
+  unit/test_linear_spring_dashpot.cpp
+  unit/test_radix_sort.cpp
+  unit/test_neighbour_search.cpp
+  unit/test_history.cpp)
+pollen_test(test_dem_verification LABEL dem SOURCES
+  verification/test_normal_impact.cpp
+  verification/test_chung_ooi.cpp
+  verification/test_energy_and_settling.cpp
+  verification/test_thread_determinism.cpp)
+pollen_test(test_case_file LABEL io SOURCES unit/test_case_file.cpp)

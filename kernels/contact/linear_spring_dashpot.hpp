@@ -63,29 +63,26 @@ struct LinearSpringDashpot {
     Vec3<T> torque;  // on i about its centre [N m]
   };
 
-  /// One contact from i's side. `in_contact` masks lanes with delta > 0; elsewhere the result
+  /// One contact from i's side (sqrt_m_eff: square root of the reduced mass, kg^1/2). `in_contact` masks lanes with delta > 0; elsewhere the result
   /// is zero and the history is reset (the contact ended). xi is read and written.
   template <class T, class Mask>
   static Result<T> evaluate(const Coefficients& c, const Mask& in_contact, const Vec3<T>& n,
-                            const T& delta, const T& m_eff, const T& r_i, const Vec3<T>& v_rel,
+                            const T& delta, const T& sqrt_m_eff, const T& r_i, const Vec3<T>& v_rel,
                             Vec3<T>& xi, double dt) {
     const T zero(0.0);
     const T v_n = dot(v_rel, n);
     const Vec3<T> v_t = v_rel - v_n * n;
-    const T eta_n = T(c.two_zeta_sqrt_kn) * simd::sqrt(m_eff);
+    const T eta_n = T(c.two_zeta_sqrt_kn) * sqrt_m_eff;
     const T eta_t = T(c.tangential_damping) * eta_n;
 
     // Normal force magnitude; the clip keeps it non-negative (clip = 1) or not (clip = 0).
     const T f_n_raw = T(c.k_n) * delta - eta_n * v_n;
     const T f_n = simd::select(f_n_raw < zero, T(1.0 - c.clip) * f_n_raw, f_n_raw);
 
-    // Rotate the stored stretch into the current tangent plane, keeping its length, so that a
-    // rolling or rotating pair does not turn spring stretch into a normal force.
-    const T xi_len2 = dot(xi, xi);
+    // Project the stored stretch onto the current tangent plane (LAMMPS gran/hooke/history
+    // does the same), so that a rolling or turning pair does not turn stretch into a normal
+    // force. The length lost is second order in the rotation per step.
     Vec3<T> xi_t = xi - dot(xi, n) * n;
-    const T xi_t_len2 = dot(xi_t, xi_t);
-    const T keep = simd::select(xi_t_len2 > zero, simd::sqrt(xi_len2 / simd::select(xi_t_len2 > zero, xi_t_len2, T(1.0))), zero);
-    xi_t = keep * xi_t;
     xi_t += T(dt) * v_t;
 
     // Trial tangential force; the Coulomb slider caps it at mu |F_n| and moves the spring

@@ -79,4 +79,16 @@ void store_narrowed(float* p, const T& v) {
   }
 }
 
+/// Scatters W doubles (or one) narrowed to float to p[idx[0..W)].
+template <class T>
+void scatter_narrowed(float* p, const std::uint32_t* idx, const T& v) {
+  if constexpr (std::is_same_v<T, double>) {
+    p[idx[0]] = static_cast<float>(v);
+  } else {
+    alignas(64) double tmp[T::size];
+    v.store_aligned(tmp);
+    for (std::size_t k = 0; k < T::size; ++k) p[idx[k]] = static_cast<float>(tmp[k]);
+  }
+}
+
 }  // namespace pollen::simd

@@ -1,0 +1,144 @@
+// Head-on particle-particle and particle-wall impacts with the linear spring-dashpot law.
+// Reference: the damped linear oscillator (shared/reference/linear_spring_dashpot.md):
+//   e_out = exp(-zeta pi / sqrt(1 - zeta^2)),  t_c = pi / (omega_0 sqrt(1 - zeta^2)).
+// Tolerance 0.5 % (issue requirement), at dt = t_c / 200 (contact start and end resolved to one
+// step, 0.5 % of t_c, so the duration is measured by interpolating the overlap's sign change).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "tests/dem_test_support.hpp"
+
+namespace pollen::test {
+namespace {
+
+constexpr double kD = 70e-6, kRho = 1000.0, kKn = 4.0;
+
+struct ImpactResult {
+  double restitution;      // |v_n after| / |v_n before|
+  double contact_time;     // overlap > 0 [s]
+  double max_overlap;      // [m]
+  int steps_in_contact;
+};
+
+// Two equal spheres approaching along x at relative speed v (wall = false), or one sphere
+// moving onto the wall x = 0 at speed v (wall = true).
+ImpactResult head_on(bool wall, double e, double dt, bool clip, double v = 0.2) {
+  LinearSpringDashpot::Params law{.k_n = kKn, .k_t = kKn, .restitution = e, .friction = 0.3,
+                                  .clip_attraction = clip};
+  const double r = 0.5 * kD;
+  ParticleStore p;
+  const double box = 40 * kD;
+  const double gap = 0.5 * kD;  // free flight before contact
+  if (wall) {
+    add_sphere(p, {.x = r + gap, .y = box / 2, .z = box / 2, .vx = -v, .radius = r, .density = kRho});
+  } else {
+    add_sphere(p, {.x = box / 2 - r - gap / 2, .y = box / 2, .z = box / 2, .vx = v / 2, .radius = r, .density = kRho});
+    add_sphere(p, {.x = box / 2 + r + gap / 2, .y = box / 2, .z = box / 2, .vx = -v / 2, .radius = r, .density = kRho});
+  }
+  DemConfig c = free_space_config(law, dt, box);
+  c.skin = 0.5 * kD;
+  DemSystem dem(c, std::move(p));
+  auto overlap = [&] {
+    const auto& q = dem.particles();
+    if (wall) return r - q.x[0];
+    return 2 * r - std::abs(q.x[1] - q.x[0]);
+  };
+  ImpactResult res{0, 0, 0, 0};
+  double prev = overlap();
+  double t_start = -1, t_end = -1;
+  for (int s = 0; s < 1000000 && t_end < 0; ++s) {
+    dem.step();
+    const double now = overlap();
+    res.max_overlap = std::max(res.max_overlap, now);
+    if (now > 0) ++res.steps_in_contact;
+    // Positions are at whole steps: interpolate the zero crossing of the overlap.
+    const double t_now = dem.time();
+    if (prev <= 0 && now > 0) t_start = t_now - dt * now / (now - prev);
+    if (prev > 0 && now <= 0) t_end = t_now - dt * now / (now - prev);
+    prev = now;
+  }
+  // Run on until no force acts (the clipped law may stop pushing before the overlap closes).
+  for (int s = 0; s < 10; ++s) dem.step();
+  const auto& q = dem.particles();
+  const double v_after = wall ? q.vx[0] : std::abs(q.vx[index_of(q, 1)] - q.vx[index_of(q, 0)]);
+  res.restitution = std::abs(v_after) / v;
+  res.contact_time = t_end - t_start;
+  return res;
+}
+
+double zeta_of(double e) { return LinearSpringDashpot::damping_ratio(e); }
+double mass() { return sphere_mass(kD, kRho); }
+
+TEST(NormalImpact, PairRestitutionAndDurationMatchDampedOscillator) {
+  const double e = 0.9;
+  const double tc = contact_duration(mass() / 2, kKn, zeta_of(e));
+  const ImpactResult clipped = head_on(false, e, tc / 200, true);
+  const ImpactResult linear = head_on(false, e, tc / 200, false);
+  EXPECT_NEAR(clipped.restitution, e, 0.005 * e);
+  EXPECT_NEAR(linear.restitution, e, 0.005 * e);
+  EXPECT_NEAR(linear.contact_time, tc, 0.005 * tc);
+  // Undamped-limit overlap v sqrt(m_eff/k) bounds the damped one from above.
+  EXPECT_LT(linear.max_overlap, 0.2 * std::sqrt(mass() / 2 / kKn));
+  std::cout << "pair, dt = t_c/200: e = " << clipped.restitution << " (clipped), " << linear.restitution
+            << " (linear); t_c = " << linear.contact_time << " s vs " << tc << " s\n";
+}
+
+TEST(NormalImpact, WallRestitutionAndDurationMatchDampedOscillator) {
+  const double e = 0.9;
+  const double tc = contact_duration(mass(), kKn, zeta_of(e));
+  const ImpactResult clipped = head_on(true, e, tc / 200, true);
+  const ImpactResult linear = head_on(true, e, tc / 200, false);
+  EXPECT_NEAR(clipped.restitution, e, 0.005 * e);
+  EXPECT_NEAR(linear.restitution, e, 0.005 * e);
+  EXPECT_NEAR(linear.contact_time, tc, 0.005 * tc);
+  std::cout << "wall, dt = t_c/200: e = " << clipped.restitution << " (clipped), " << linear.restitution
+            << " (linear); t_c = " << linear.contact_time << " s vs " << tc << " s\n";
+}
+
+// Independent reference for coarse steps: the exact discrete map of the leapfrog scheme on the
+// 1-D two-body problem reduced to m_eff (the dashpot sees the half-step velocity, as in the
+// engine). Positions of the contact's approach are replayed from the same initial gap.
+double leapfrog_1d_restitution(double m_eff, double e, double dt, bool clip, double v,
+                               double gap) {
+  const double eta = 2.0 * LinearSpringDashpot::damping_ratio(e) * std::sqrt(m_eff * kKn);
+  double s = gap;  // surface separation (negative: overlap)
+  double u = -v;   // rate of change of s (half step)
+  bool touched = false;
+  for (int k = 0; k < 1000000; ++k) {
+    const double delta = -s;
+    double f = 0.0;
+    if (delta > 0) {
+      touched = true;
+      f = kKn * delta - eta * u;
+      if (clip && f < 0) f = 0;
+    } else if (touched) {
+      break;
+    }
+    u += dt * f / m_eff;
+    s += dt * u;
+  }
+  return std::abs(u) / v;
+}
+
+// At the paper's dt = 3.7e-6 s a pair contact spans about 4 steps and a wall contact about
+// 5.7. The measured restitution there (reported in the docs) is well above the set 0.9; it must
+// equal the exact discrete leapfrog map above to 1e-6 (round-off in the 3-D geometry).
+TEST(NormalImpact, RestitutionAtThePapersTimeStepMatchesDiscreteLeapfrogMap) {
+  const double dt = 3.7e-6, v = 0.2, gap = 0.5 * kD;
+  const ImpactResult pair = head_on(false, 0.9, dt, true, v);
+  const ImpactResult wall = head_on(true, 0.9, dt, true, v);
+  const double pair_ref = leapfrog_1d_restitution(mass() / 2, 0.9, dt, true, v, gap);
+  const double wall_ref = leapfrog_1d_restitution(mass(), 0.9, dt, true, v, gap);
+  std::cout << "paper dt 3.7e-6 s: pair e = " << pair.restitution << " (" << pair.steps_in_contact
+            << " steps in contact; 1-D map " << pair_ref << "), wall e = " << wall.restitution << " ("
+            << wall.steps_in_contact << " steps; 1-D map " << wall_ref << ")\n";
+  RecordProperty("pair_restitution_at_paper_dt", std::to_string(pair.restitution));
+  RecordProperty("wall_restitution_at_paper_dt", std::to_string(wall.restitution));
+  EXPECT_NEAR(pair.restitution, pair_ref, 1e-6);
+  EXPECT_NEAR(wall.restitution, wall_ref, 1e-6);
+}
+
+}  // namespace
+}  // namespace pollen::test

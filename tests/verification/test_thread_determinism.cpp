@@ -1,0 +1,63 @@
+// The same initial state gives the same final state, bit for bit, for any thread count: each
+// particle gathers its forces in list order, sorts are stable over fixed chunks, and no
+// floating-point atomics are used. Checked on a falling, colliding layer with walls, friction
+// and re-sorting (history transfer), and on the bed workload.
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include "src/dem/layer_generator.hpp"
+#include "src/dem/workloads.hpp"
+#include "src/util/state_hash.hpp"
+#include "tests/dem_test_support.hpp"
+
+namespace pollen::test {
+namespace {
+
+ParticleStore run_layer(int threads) {
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  const double d = kPaperDiameter;
+  DemConfig c = paper_particle_config();
+  c.box.hi = {40 * d, 20 * d, 40 * d};
+  c.frame_acceleration = {-2.0, 0.0, 0.0};
+  LayerSpec layer{.lo = {0, 0, 0}, .hi = {40 * d, 20 * d, 30 * d}, .solid_fraction = 0.2, .diameter = d,
+                  .density = kPaperDensity, .seed = 11};
+  ParticleStore p;
+  generate_layer(layer, p);
+  DemSystem dem(c, std::move(p));
+  for (int s = 0; s < 3000; ++s) dem.step();
+  EXPECT_GT(dem.rebuilds(), 2u);
+  return dem.particles();
+}
+
+void expect_identical(const ParticleStore& a, const ParticleStore& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a.id[i], b.id[i]);
+    ASSERT_EQ(a.x[i], b.x[i]);
+    ASSERT_EQ(a.y[i], b.y[i]);
+    ASSERT_EQ(a.z[i], b.z[i]);
+    ASSERT_EQ(a.vx[i], b.vx[i]);
+    ASSERT_EQ(a.wy[i], b.wy[i]);
+  }
+  EXPECT_EQ(state_hash(a), state_hash(b));
+}
+
+TEST(ThreadDeterminism, CollidingLayerIsBitwiseEqualFor1And2And3Threads) {
+  const ParticleStore one = run_layer(1);
+  expect_identical(one, run_layer(2));
+  expect_identical(one, run_layer(3));
+}
+
+TEST(ThreadDeterminism, BedWorkloadIsBitwiseEqualFor1And2Threads) {
+  auto run = [](int threads) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    Workload w = make_workload(WorkloadKind::kBed, 20000);
+    DemSystem dem(w.config, std::move(w.particles));
+    for (int s = 0; s < 200; ++s) dem.step();
+    return dem.particles();
+  };
+  expect_identical(run(1), run(2));
+}
+
+}  // namespace
+}  // namespace pollen::test
