@@ -27,3 +27,5 @@ add_executable(pollen
 )
 target_link_libraries(pollen PRIVATE pollen_core CLI11::CLI11 fmt::fmt)
 target_compile_options(pollen PRIVATE -Wall -Wextra)
+# The command sits at the top of the build folder: build/release/pollen.
+set_target_properties(pollen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Installs the Debian packages pollen needs, then configures and builds it (build/release).
+#   scripts/setup.sh            release build (portable SIMD: AVX2 + FMA)
+#   POLLEN_PRESET=native scripts/setup.sh   tuned for this machine
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  build-essential cmake ninja-build pkg-config
+  libtbb-dev libxsimd-dev xtl-dev libeigen3-dev libhdf5-dev
+  libtomlplusplus-dev libcli11-dev libfmt-dev
+  libbenchmark-dev libgtest-dev libgmock-dev
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  sudo_cmd=""
+  [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
+  $sudo_cmd apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq "${missing[@]}"
+fi
+
+preset="${POLLEN_PRESET:-release}"
+cmake --preset "$preset"
+cmake --build --preset "$preset" -j "$(nproc)"
+echo "setup: built build/$preset/pollen"
