@@ -3,6 +3,8 @@
 // The body is written once as a generic lambda taking a Lane<T>; T is double in the tail and
 // xsimd::batch<double> in the body. Because ranges are split on batch boundaries by the callers,
 // each element takes the same path (body or tail) whatever the thread partition is.
+#include <immintrin.h>
+
 #include <cstdint>
 #include <type_traits>
 
@@ -43,12 +45,33 @@ void for_each_lane(std::size_t begin, std::size_t end, Body&& body) {
   for (; i < end; ++i) body(Lane<double>{i});
 }
 
-/// Gathers p[idx[0..W)] into a value of type T (scalar: one element).
+/// Gathers p[idx[0..W)] into a value of type T (scalar: one element). Uses the hardware gather
+/// of AVX2 / AVX-512 where the batch is 4 / 8 doubles wide; the values are the same either way.
 template <class T, class U>
 T gather(const U* p, const std::uint32_t* idx) {
   if constexpr (std::is_same_v<T, double>) {
     return static_cast<double>(p[idx[0]]);
   } else {
+#if defined(__AVX512F__)
+    if constexpr (T::size == 8) {
+      const __m256i vi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx));
+      if constexpr (std::is_same_v<U, double>) {
+        return T(_mm512_i32gather_pd(vi, p, 8));
+      } else {
+        return T(_mm512_cvtps_pd(_mm256_i32gather_ps(p, vi, 4)));
+      }
+    }
+#endif
+#if defined(__AVX2__)
+    if constexpr (T::size == 4) {
+      const __m128i vi = _mm_loadu_si128(reinterpret_cast<const __m128i*>(idx));
+      if constexpr (std::is_same_v<U, double>) {
+        return T(_mm256_i32gather_pd(p, vi, 8));
+      } else {
+        return T(_mm256_cvtps_pd(_mm_i32gather_ps(p, vi, 4)));
+      }
+    }
+#endif
     alignas(64) double tmp[T::size];
     for (std::size_t k = 0; k < T::size; ++k) tmp[k] = static_cast<double>(p[idx[k]]);
     return T::load_aligned(tmp);

@@ -3,6 +3,8 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <vector>
+
 #include "kernels/simd/lanes.hpp"
 
 namespace pollen {
@@ -13,47 +15,64 @@ struct Own {  // particle i's state, broadcast to every lane
   double r, inv_m;
 };
 
-// Pair contacts of i in the list slots slot[0 .. width(T)): gathers partners and their
-// history, evaluates the law lane-wise, scatters the history back and returns the force and
-// torque on i (per lane).
+// Touching pairs gathered from a block of particles, evaluated a vector of pairs at a time.
+// Lanes are independent and the vector body rounds exactly as the scalar tail (only + - * /
+// sqrt and selects), so which lane or tail a pair lands in does not change its result.
+struct PairBatch {
+  std::vector<std::uint32_t> i, j, slot;
+  std::vector<double> fx, fy, fz, tx, ty, tz;  // on i [N], [N m]
+  void resize(std::size_t n) {
+    for (auto* v : {&i, &j, &slot}) v->resize(n);
+    for (auto* v : {&fx, &fy, &fz, &tx, &ty, &tz}) v->resize(n);
+  }
+};
+
+// Evaluates pairs k .. k + width(T) of the batch and stores their force and torque on i.
 template <class T>
-LinearSpringDashpot::Result<T> pair_contacts(const ParticleStore& p, NeighbourList& nl,
-                                             const std::uint32_t* slot, const std::uint32_t* j,
-                                             const Own& own,
-                                             const LinearSpringDashpot::Coefficients& law,
-                                             double dt) {
-  const Vec3<T> dx{T(own.x.x) - simd::gather<T>(p.x.data(), j),
-                   T(own.x.y) - simd::gather<T>(p.y.data(), j),
-                   T(own.x.z) - simd::gather<T>(p.z.data(), j)};
-  const T r_j = simd::gather<T>(p.radius.data(), j);
+void pair_contacts(const ParticleStore& p, NeighbourList& nl, PairBatch& b, std::size_t k,
+                   const LinearSpringDashpot::Coefficients& law, double dt) {
+  const std::uint32_t* i = b.i.data() + k;
+  const std::uint32_t* j = b.j.data() + k;
+  const std::uint32_t* slot = b.slot.data() + k;
+  using simd::gather;
+  const Vec3<T> dx{gather<T>(p.x.data(), i) - gather<T>(p.x.data(), j),
+                   gather<T>(p.y.data(), i) - gather<T>(p.y.data(), j),
+                   gather<T>(p.z.data(), i) - gather<T>(p.z.data(), j)};
+  const T r_i = gather<T>(p.radius.data(), i);
+  const T r_j = gather<T>(p.radius.data(), j);
   const T dist2 = dot(dx, dx);
   const T dist = simd::sqrt(dist2);
   const T inv_dist = simd::select(dist2 > T(0.0), T(1.0) / dist, T(0.0));  // coincident: no normal
   const Vec3<T> n = inv_dist * dx;
-  const T r_i(own.r);
   const T delta = r_i + r_j - dist;
 
   // Velocity of i's surface relative to j's at the contact point:
   //   v_rel = (v_i - v_j) - (r_i w_i + r_j w_j) x n
-  const Vec3<T> w_j{simd::gather<T>(p.wx.data(), j), simd::gather<T>(p.wy.data(), j),
-                    simd::gather<T>(p.wz.data(), j)};
-  const Vec3<T> w_sum{r_i * T(own.w.x) + r_j * w_j.x, r_i * T(own.w.y) + r_j * w_j.y,
-                      r_i * T(own.w.z) + r_j * w_j.z};
-  const Vec3<T> dv{T(own.v.x) - simd::gather<T>(p.vx.data(), j),
-                   T(own.v.y) - simd::gather<T>(p.vy.data(), j),
-                   T(own.v.z) - simd::gather<T>(p.vz.data(), j)};
+  const Vec3<T> w_sum{r_i * gather<T>(p.wx.data(), i) + r_j * gather<T>(p.wx.data(), j),
+                      r_i * gather<T>(p.wy.data(), i) + r_j * gather<T>(p.wy.data(), j),
+                      r_i * gather<T>(p.wz.data(), i) + r_j * gather<T>(p.wz.data(), j)};
+  const Vec3<T> dv{gather<T>(p.vx.data(), i) - gather<T>(p.vx.data(), j),
+                   gather<T>(p.vy.data(), i) - gather<T>(p.vy.data(), j),
+                   gather<T>(p.vz.data(), i) - gather<T>(p.vz.data(), j)};
   const Vec3<T> v_rel = dv - cross(w_sum, n);
   // m_eff = 1 / (1/m_i + 1/m_j), so sqrt(m_eff) = 1 / sqrt(1/m_i + 1/m_j).
-  const T sqrt_m_eff = T(1.0) / simd::sqrt(T(own.inv_m) + simd::gather<T>(p.inv_mass.data(), j));
+  const T sqrt_m_eff =
+      T(1.0) / simd::sqrt(gather<T>(p.inv_mass.data(), i) + gather<T>(p.inv_mass.data(), j));
 
-  Vec3<T> xi{simd::gather<T>(nl.xi_x.data(), slot), simd::gather<T>(nl.xi_y.data(), slot),
-             simd::gather<T>(nl.xi_z.data(), slot)};
+  Vec3<T> xi{gather<T>(nl.xi_x.data(), slot), gather<T>(nl.xi_y.data(), slot),
+             gather<T>(nl.xi_z.data(), slot)};
   const auto res = LinearSpringDashpot::evaluate(law, delta > T(0.0), n, delta, sqrt_m_eff, r_i,
                                                  v_rel, xi, dt);
   simd::scatter_narrowed(nl.xi_x.data(), slot, xi.x);
   simd::scatter_narrowed(nl.xi_y.data(), slot, xi.y);
   simd::scatter_narrowed(nl.xi_z.data(), slot, xi.z);
-  return res;
+  const simd::Lane<T> lane{k};
+  lane.store(b.fx.data(), res.force.x);
+  lane.store(b.fy.data(), res.force.y);
+  lane.store(b.fz.data(), res.force.z);
+  lane.store(b.tx.data(), res.torque.x);
+  lane.store(b.ty.data(), res.torque.y);
+  lane.store(b.tz.data(), res.torque.z);
 }
 
 // Contact of i with box wall `wall` (infinite mass, at rest), history slot s.
@@ -77,8 +96,8 @@ LinearSpringDashpot::Result<double> wall_contact(NeighbourList& nl, std::uint32_
   return res;
 }
 
-// Up to this many touching partners are evaluated per batch of a particle's list.
-constexpr unsigned kTouchBatch = 64;
+// Particles are processed in blocks whose touching pairs fill about this many batch entries.
+constexpr std::size_t kBatchTarget = 512;
 
 }  // namespace
 
@@ -86,66 +105,65 @@ void contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
                   const LinearSpringDashpot::Coefficients& law, double dt) {
   const auto n = static_cast<std::uint32_t>(p.size());
   tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, n, 1024), [&](const auto& range) {
-    std::uint32_t touch_slot[kTouchBatch], touch_j[kTouchBatch];
-    for (std::uint32_t i = range.begin(); i != range.end(); ++i) {
-      const std::uint32_t begin = nl.offsets[i];
-      const std::uint32_t end = nl.offsets[i + 1];
-      Vec3<double> f{0.0, 0.0, 0.0}, t{0.0, 0.0, 0.0};
-      if (begin != end) {
-        const Own own{{p.x[i], p.y[i], p.z[i]},
-                      {p.vx[i], p.vy[i], p.vz[i]},
-                      {p.wx[i], p.wy[i], p.wz[i]},
-                      double(p.radius[i]),
-                      double(p.inv_mass[i])};
-        // Phase 1 finds the partners that touch (most list entries are only within the skin);
-        // contacts that ended lose their history. Phase 2 evaluates the law on the touching
-        // ones only, a vector of them at a time. The order of summation is fixed by the list.
-        Vec3<simd::Batch> fb{0.0, 0.0, 0.0}, tb{0.0, 0.0, 0.0};
-        auto evaluate_touching = [&](unsigned count) {
-          unsigned k = 0;
-          for (; k + simd::kWidth <= count; k += simd::kWidth) {
-            const auto r = pair_contacts<simd::Batch>(p, nl, touch_slot + k, touch_j + k, own, law, dt);
-            fb += r.force;
-            tb += r.torque;
-          }
-          for (; k < count; ++k) {
-            const auto r = pair_contacts<double>(p, nl, touch_slot + k, touch_j + k, own, law, dt);
+    PairBatch b;
+    std::uint32_t first = range.begin();
+    while (first < range.end()) {
+      // Phase 1: the touching pairs of a block of particles (most list entries are only within
+      // the skin); contacts that ended lose their history.
+      std::uint32_t last = first;
+      std::size_t count = 0;
+      while (last < range.end() && count < kBatchTarget) {
+        const std::uint32_t i = last++;
+        const std::uint32_t s_end = nl.offsets[i + 1];
+        if (b.i.size() < count + (s_end - nl.offsets[i])) b.resize(2 * (count + (s_end - nl.offsets[i])));
+        const double xi = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i];
+        for (std::uint32_t s = nl.offsets[i]; s < s_end; ++s) {
+          const std::uint32_t j = nl.partner[s];
+          if (j >= n) break;  // walls come last
+          const double dx = xi - p.x[j], dy = yi - p.y[j], dz = zi - p.z[j];
+          const double reach = ri + double(p.radius[j]);
+          const bool touching = dx * dx + dy * dy + dz * dz < reach * reach;
+          b.i[count] = i;
+          b.j[count] = j;
+          b.slot[count] = s;
+          count += touching;
+          if (!touching) nl.xi_x[s] = nl.xi_y[s] = nl.xi_z[s] = 0.0f;
+        }
+      }
+      // Phase 2: the contact law on every touching pair of the block.
+      std::size_t k = 0;
+      for (; k + simd::kWidth <= count; k += simd::kWidth) pair_contacts<simd::Batch>(p, nl, b, k, law, dt);
+      for (; k < count; ++k) pair_contacts<double>(p, nl, b, k, law, dt);
+      // Phase 3: each particle sums its pairs in list order, then its walls.
+      k = 0;
+      for (std::uint32_t i = first; i < last; ++i) {
+        Vec3<double> f{0.0, 0.0, 0.0}, t{0.0, 0.0, 0.0};
+        for (; k < count && b.i[k] == i; ++k) {
+          f += Vec3<double>{b.fx[k], b.fy[k], b.fz[k]};
+          t += Vec3<double>{b.tx[k], b.ty[k], b.tz[k]};
+        }
+        std::uint32_t s = nl.offsets[i + 1];
+        while (s > nl.offsets[i] && nl.partner[s - 1] >= n) --s;
+        if (s < nl.offsets[i + 1]) {
+          const Own own{{p.x[i], p.y[i], p.z[i]},
+                        {p.vx[i], p.vy[i], p.vz[i]},
+                        {p.wx[i], p.wy[i], p.wz[i]},
+                        double(p.radius[i]),
+                        double(p.inv_mass[i])};
+          for (; s < nl.offsets[i + 1]; ++s) {
+            const auto r = wall_contact(nl, s, nl.partner[s] - n, walls, own, law, dt);
             f += r.force;
             t += r.torque;
           }
-        };
-        unsigned touching = 0;
-        std::uint32_t s = begin;
-        for (; s < end && nl.partner[s] < n; ++s) {
-          const std::uint32_t j = nl.partner[s];
-          const double dx = own.x.x - p.x[j], dy = own.x.y - p.y[j], dz = own.x.z - p.z[j];
-          const double reach = own.r + double(p.radius[j]);
-          if (dx * dx + dy * dy + dz * dz < reach * reach) {
-            touch_slot[touching] = s;
-            touch_j[touching] = j;
-            if (++touching == kTouchBatch) {
-              evaluate_touching(touching);
-              touching = 0;
-            }
-          } else {
-            nl.xi_x[s] = nl.xi_y[s] = nl.xi_z[s] = 0.0f;
-          }
         }
-        evaluate_touching(touching);
-        f += Vec3<double>{simd::lane_sum(fb.x), simd::lane_sum(fb.y), simd::lane_sum(fb.z)};
-        t += Vec3<double>{simd::lane_sum(tb.x), simd::lane_sum(tb.y), simd::lane_sum(tb.z)};
-        for (; s < end; ++s) {
-          const auto r = wall_contact(nl, s, nl.partner[s] - n, walls, own, law, dt);
-          f += r.force;
-          t += r.torque;
-        }
+        p.fx[i] = f.x;
+        p.fy[i] = f.y;
+        p.fz[i] = f.z;
+        p.tx[i] = t.x;
+        p.ty[i] = t.y;
+        p.tz[i] = t.z;
       }
-      p.fx[i] = f.x;
-      p.fy[i] = f.y;
-      p.fz[i] = f.z;
-      p.tx[i] = t.x;
-      p.ty[i] = t.y;
-      p.tz[i] = t.z;
+      first = last;
     }
   });
 }

@@ -58,14 +58,16 @@ class DemSystem {
   double time() const { return static_cast<double>(m_steps) * m_config.dt; }
   std::uint64_t rebuilds() const { return m_rebuilds; }
 
+  /// Re-sorts by cell and rebuilds the neighbour list now (normally left to
+  /// prepare_neighbours()).
+  void rebuild();
+
   /// Particle pairs with positive overlap now (each pair once).
   std::size_t pair_contacts() const;
   /// Bytes held by particles, cell list and neighbour list (capacities).
   std::size_t bytes() const;
 
  private:
-  void rebuild();
-
   DemConfig m_config;
   LinearSpringDashpot::Coefficients m_law;
   ParticleStore m_p;
