@@ -24,7 +24,9 @@ namespace {
 WorkloadKind kind_of(const benchmark::State& st) {
   return st.range(1) == 0 ? WorkloadKind::kBed : WorkloadKind::kSuspension;
 }
-void label(benchmark::State& st) { st.SetLabel(st.range(1) == 0 ? "bed" : "suspension"); }
+void label(benchmark::State& st) {
+  st.SetLabel(st.range(1) == 0 ? "bed" : "suspension");
+}
 
 // Bandwidth roof: b[i] = a[i] over two arrays of doubles (16 bytes per element).
 void BM_CopyRoof(benchmark::State& st) {
@@ -62,7 +64,8 @@ void BM_Contacts(benchmark::State& st) {
   const double slots_per_particle = double(nl.slots()) / double(p.size());
   st.counters["slots/particle"] = slots_per_particle;
   st.counters["contacts/particle"] = double(dem.pair_contacts()) * 2.0 / double(p.size());
-  set_rate(st, double(p.size()), kContactBytesPerParticle + slots_per_particle * kContactBytesPerSlot);
+  set_rate(st, double(p.size()),
+           kContactBytesPerParticle + slots_per_particle * kContactBytesPerSlot);
 }
 
 // Walls alone: particles spaced on a square lattice resting on the floor, no pair in reach.
@@ -75,7 +78,8 @@ void BM_Walls(benchmark::State& st) {
   ParticleStore p;
   const double mass = sphere_mass(kPaperDiameter, kPaperDensity);
   for (std::size_t i = 0; i < n; ++i)
-    p.add((i % side + 0.5) * spacing, (i / side + 0.5) * spacing, r * (1 - 1e-6), r, mass, std::uint32_t(i));
+    p.add((i % side + 0.5) * spacing, (i / side + 0.5) * spacing, r * (1 - 1e-6), r, mass,
+          std::uint32_t(i));
   DemSystem dem(c, std::move(p));
   for (auto _ : st) {
     contact_pass(dem.particles(), dem.neighbours(), dem.config().box, dem.law(), dem.config().dt);
@@ -110,7 +114,8 @@ void BM_NeighbourBuild(benchmark::State& st) {
   NeighbourBuildScratch scratch;
   const std::vector<std::uint32_t> none;
   for (auto _ : st) {
-    build_neighbour_list(p, cells, dem.config().box, dem.config().skin, empty, none, none, out, scratch);
+    build_neighbour_list(p, cells, dem.config().box, dem.config().skin, empty, none, none, out,
+                         scratch);
     benchmark::ClobberMemory();
   }
   label(st);
@@ -138,7 +143,9 @@ int main(int argc, char** argv) {
   const char* env = std::getenv("POLLEN_THREADS");
   const int threads = env ? std::atoi(env) : 0;
   std::unique_ptr<tbb::global_control> limit;
-  if (threads > 0) limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
+  if (threads > 0)
+    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                  threads);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

@@ -17,7 +17,8 @@ inline DemSystem make_system(WorkloadKind kind, std::size_t n, int settle_steps 
 }
 
 inline void set_rate(benchmark::State& st, double particles, double bytes_per_particle) {
-  st.counters["particle_steps/s"] = benchmark::Counter(particles, benchmark::Counter::kIsIterationInvariantRate);
+  st.counters["particle_steps/s"] =
+      benchmark::Counter(particles, benchmark::Counter::kIsIterationInvariantRate);
   st.counters["bytes/particle_step"] = bytes_per_particle;
   st.SetBytesProcessed(static_cast<int64_t>(st.iterations() * particles * bytes_per_particle));
 }

@@ -63,12 +63,14 @@ struct LinearSpringDashpot {
     Vec3<T> torque;  // on i about its centre [N m]
   };
 
-  /// One contact from i's side (sqrt_m_eff: square root of the reduced mass, kg^1/2). `in_contact` masks lanes with delta > 0; elsewhere the result
-  /// is zero and the history is reset (the contact ended). xi is read and written.
+  /// One contact from i's side (sqrt_m_eff: square root of the reduced mass, kg^1/2). `in_contact`
+  /// masks lanes with delta > 0; elsewhere the result is zero and the history is reset (the contact
+  /// ended). xi is read and written.
   template <class T, class Mask>
-  static Result<T> evaluate(const Coefficients& c, const Mask& in_contact, const Vec3<T>& n,
-                            const T& delta, const T& sqrt_m_eff, const T& r_i, const Vec3<T>& v_rel,
-                            Vec3<T>& xi, double dt) {
+  [[gnu::always_inline]] static Result<T> evaluate(const Coefficients& c, const Mask& in_contact,
+                                                   const Vec3<T>& n, const T& delta,
+                                                   const T& sqrt_m_eff, const T& r_i,
+                                                   const Vec3<T>& v_rel, Vec3<T>& xi, double dt) {
     const T zero(0.0);
     const T v_n = dot(v_rel, n);
     const Vec3<T> v_t = v_rel - v_n * n;
@@ -92,7 +94,8 @@ struct LinearSpringDashpot {
     const T f_t_len2 = dot(f_t, f_t);
     const T f_t_max = T(c.mu) * simd::select(f_n < zero, -f_n, f_n);
     const auto slips = f_t_len2 > f_t_max * f_t_max;
-    const T scale = simd::select(slips, f_t_max / simd::sqrt(simd::select(slips, f_t_len2, T(1.0))), T(1.0));
+    const T scale =
+        simd::select(slips, f_t_max / simd::sqrt(simd::select(slips, f_t_len2, T(1.0))), T(1.0));
     f_t = scale * f_t;
     const T inv_k_t = T(1.0 / c.k_t);
     const Vec3<T> xi_slip = -(inv_k_t * (f_t + eta_t * v_t));

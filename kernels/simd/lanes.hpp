@@ -12,6 +12,28 @@
 
 namespace pollen::simd {
 
+namespace detail {
+// Builds a batch from W scalars in registers: writing the scalars to a buffer and loading it as
+// one vector would stall on store forwarding (one wide load from several narrow stores), which
+// cost 3x in the contact pass.
+template <class T, class F>
+T from_lanes(F&& lane) {
+#if defined(__AVX512F__)
+  if constexpr (T::size == 8)
+    return T(_mm512_set_pd(lane(7), lane(6), lane(5), lane(4), lane(3), lane(2), lane(1), lane(0)));
+#endif
+#if defined(__AVX__)
+  if constexpr (T::size == 4) return T(_mm256_set_pd(lane(3), lane(2), lane(1), lane(0)));
+#endif
+#if defined(__SSE2__)
+  if constexpr (T::size == 2) return T(_mm_set_pd(lane(1), lane(0)));
+#endif
+  alignas(64) double tmp[T::size];
+  for (std::size_t k = 0; k < T::size; ++k) tmp[k] = lane(k);
+  return T::load_aligned(tmp);
+}
+}  // namespace detail
+
 template <class T>
 struct Lane {
   std::size_t i;
@@ -24,9 +46,7 @@ struct Lane {
     } else if constexpr (std::is_same_v<U, double>) {
       return T::load_unaligned(p + i);
     } else {
-      alignas(64) double tmp[T::size];
-      for (std::size_t k = 0; k < T::size; ++k) tmp[k] = static_cast<double>(p[i + k]);
-      return T::load_aligned(tmp);
+      return detail::from_lanes<T>([&](std::size_t k) { return static_cast<double>(p[i + k]); });
     }
   }
   void store(double* p, const T& v) const {
@@ -45,36 +65,15 @@ void for_each_lane(std::size_t begin, std::size_t end, Body&& body) {
   for (; i < end; ++i) body(Lane<double>{i});
 }
 
-/// Gathers p[idx[0..W)] into a value of type T (scalar: one element). Uses the hardware gather
-/// of AVX2 / AVX-512 where the batch is 4 / 8 doubles wide; the values are the same either way.
+/// Gathers p[idx[0..W)] into a value of type T (scalar: one element), widening floats. Scalar
+/// loads: on the AMD Zen 4 machines this is tuned on, the AVX2 hardware gather made the bed's
+/// contact pass 22 % slower (bench/README.md).
 template <class T, class U>
 T gather(const U* p, const std::uint32_t* idx) {
   if constexpr (std::is_same_v<T, double>) {
     return static_cast<double>(p[idx[0]]);
   } else {
-#if defined(__AVX512F__)
-    if constexpr (T::size == 8) {
-      const __m256i vi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx));
-      if constexpr (std::is_same_v<U, double>) {
-        return T(_mm512_i32gather_pd(vi, p, 8));
-      } else {
-        return T(_mm512_cvtps_pd(_mm256_i32gather_ps(p, vi, 4)));
-      }
-    }
-#endif
-#if defined(__AVX2__)
-    if constexpr (T::size == 4) {
-      const __m128i vi = _mm_loadu_si128(reinterpret_cast<const __m128i*>(idx));
-      if constexpr (std::is_same_v<U, double>) {
-        return T(_mm256_i32gather_pd(p, vi, 8));
-      } else {
-        return T(_mm256_cvtps_pd(_mm_i32gather_ps(p, vi, 4)));
-      }
-    }
-#endif
-    alignas(64) double tmp[T::size];
-    for (std::size_t k = 0; k < T::size; ++k) tmp[k] = static_cast<double>(p[idx[k]]);
-    return T::load_aligned(tmp);
+    return detail::from_lanes<T>([&](std::size_t k) { return static_cast<double>(p[idx[k]]); });
   }
 }
 
@@ -84,9 +83,7 @@ T load_widened(const float* p) {
   if constexpr (std::is_same_v<T, double>) {
     return static_cast<double>(*p);
   } else {
-    alignas(64) double tmp[T::size];
-    for (std::size_t k = 0; k < T::size; ++k) tmp[k] = static_cast<double>(p[k]);
-    return T::load_aligned(tmp);
+    return detail::from_lanes<T>([&](std::size_t k) { return static_cast<double>(p[k]); });
   }
 }
 

@@ -1,36 +1,43 @@
 #pragma once
 // Branch-free helpers that take the same spelling for double and xsimd::batch<double>.
 // xsimd 8.1 has scalar sqrt/min/max/fma but no scalar select: it is added here.
-#include <xsimd/xsimd.hpp>
-
 #include <cmath>
+#include <xsimd/xsimd.hpp>
 
 namespace pollen::simd {
 
 using Batch = xsimd::batch<double>;
 inline constexpr std::size_t kWidth = Batch::size;
 
-inline double select(bool mask, double a, double b) { return mask ? a : b; }
+inline double select(bool mask, double a, double b) {
+  return mask ? a : b;
+}
 template <class A>
 xsimd::batch<double, A> select(const xsimd::batch_bool<double, A>& mask,
                                const xsimd::batch<double, A>& a, const xsimd::batch<double, A>& b) {
   return xsimd::select(mask, a, b);
 }
 
-inline double sqrt(double a) { return std::sqrt(a); }
+inline double sqrt(double a) {
+  return std::sqrt(a);
+}
 template <class A>
 xsimd::batch<double, A> sqrt(const xsimd::batch<double, A>& a) {
   return xsimd::sqrt(a);
 }
 
-inline double max(double a, double b) { return a > b ? a : b; }
+inline double max(double a, double b) {
+  return a > b ? a : b;
+}
 template <class A>
 xsimd::batch<double, A> max(const xsimd::batch<double, A>& a, const xsimd::batch<double, A>& b) {
   return xsimd::max(a, b);
 }
 
 /// Sum of the lanes in a fixed order (so that a result does not depend on scheduling).
-inline double lane_sum(double a) { return a; }
+inline double lane_sum(double a) {
+  return a;
+}
 template <class A>
 double lane_sum(const xsimd::batch<double, A>& a) {
   alignas(64) double lanes[xsimd::batch<double, A>::size];
@@ -41,7 +48,9 @@ double lane_sum(const xsimd::batch<double, A>& a) {
 }
 
 /// Largest lane (exact, so order does not matter).
-inline double lane_max(double a) { return a; }
+inline double lane_max(double a) {
+  return a;
+}
 template <class A>
 double lane_max(const xsimd::batch<double, A>& a) {
   alignas(64) double lanes[xsimd::batch<double, A>::size];

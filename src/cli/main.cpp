@@ -1,7 +1,7 @@
 // pollen: CFD-DEM solver for dilute particle-laden air flows.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <exception>
 
 #include "src/cli/bench_dem_command.hpp"

@@ -50,16 +50,17 @@ void run_case(const RunOptions& o) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   const std::filesystem::path out =
       o.out.empty() ? std::filesystem::path("runs") / std::filesystem::path(o.case_path).stem()
-                     : std::filesystem::path(o.out);
+                    : std::filesystem::path(o.out);
   std::filesystem::create_directories(out);
   write_text(out / "case_resolved.toml", f.resolved_toml() + "\n");
 
   ParticleStore p;
   generate_layer(c.layer, p);
   const std::size_t n0 = p.size();
-  fmt::print("pollen run {}: {} particles, dt = {:.4g} s (Tsuji bound, paper Eq. 6: {:.4g} s), "
-             "t_end = {} s, {} threads\n",
-             o.case_path, n0, c.config.dt, c.dt_tsuji, c.t_end, threads);
+  fmt::print(
+      "pollen run {}: {} particles, dt = {:.4g} s (Tsuji bound, paper Eq. 6: {:.4g} s), "
+      "t_end = {} s, {} threads\n",
+      o.case_path, n0, c.config.dt, c.dt_tsuji, c.t_end, threads);
   DemSystem dem(c.config, std::move(p));
   const auto steps = static_cast<std::uint64_t>(std::llround(c.t_end / c.config.dt));
   const bool tty = isatty(fileno(stdout));
@@ -72,9 +73,10 @@ void run_case(const RunOptions& o) {
       last = now;
       const double wall = std::chrono::duration<double>(now - t0).count();
       const double rate = double(s + 1) / wall;
-      fmt::print("{}t = {:.5f} s  step {}/{}  {:.0f} steps/s  {:.3g} particle-steps/s  ETA {:.0f} s{}",
-                 tty ? "\r" : "", dem.time(), s + 1, steps, rate, rate * double(dem.particles().size()),
-                 double(steps - s - 1) / rate, tty ? "   " : "\n");
+      fmt::print(
+          "{}t = {:.5f} s  step {}/{}  {:.0f} steps/s  {:.3g} particle-steps/s  ETA {:.0f} s{}",
+          tty ? "\r" : "", dem.time(), s + 1, steps, rate, rate * double(dem.particles().size()),
+          double(steps - s - 1) / rate, tty ? "   " : "\n");
       std::fflush(stdout);
     }
   }
@@ -85,19 +87,23 @@ void run_case(const RunOptions& o) {
   const auto& q = dem.particles();
   std::string csv = "id,x,y,z,vx,vy,vz\n";
   for (std::size_t i = 0; i < q.size(); ++i)
-    csv += fmt::format("{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", q.id[i], q.x[i], q.y[i], q.z[i],
-                       q.vx[i], q.vy[i], q.vz[i]);
+    csv += fmt::format("{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", q.id[i], q.x[i],
+                       q.y[i], q.z[i], q.vx[i], q.vy[i], q.vz[i]);
   write_text(out / "particles_final.csv", csv);
   double mean_x = 0.0;
   for (std::size_t i = 0; i < q.size(); ++i) mean_x += q.x[i];
   mean_x /= double(std::max<std::size_t>(1, q.size()));
-  write_text(out / "summary.json",
-             fmt::format("{{\n  \"parcels_initial\": {},\n  \"real_particles_initial\": {},\n  \"steps\": {},\n"
-                         "  \"t_end\": {:.9g},\n  \"wall_seconds\": {:.6g},\n  \"particle_steps_per_second\": {:.6g},\n"
-                         "  \"peak_rss_bytes\": {},\n  \"pair_contacts_final\": {},\n  \"mean_x_final\": {:.9g},\n"
-                         "  \"dt\": {:.6g},\n  \"dt_tsuji\": {:.6g},\n  \"threads\": {},\n  \"state_hash\": \"{:016x}\"\n}}\n",
-                         n0, n0, steps, dem.time(), wall, double(n0) * double(steps) / wall, peak_rss_bytes(),
-                         dem.pair_contacts(), mean_x, c.config.dt, c.dt_tsuji, threads, state_hash(q)));
+  write_text(
+      out / "summary.json",
+      fmt::format(
+          "{{\n  \"parcels_initial\": {},\n  \"real_particles_initial\": {},\n  \"steps\": {},\n"
+          "  \"t_end\": {:.9g},\n  \"wall_seconds\": {:.6g},\n  \"particle_steps_per_second\": "
+          "{:.6g},\n"
+          "  \"peak_rss_bytes\": {},\n  \"pair_contacts_final\": {},\n  \"mean_x_final\": {:.9g},\n"
+          "  \"dt\": {:.6g},\n  \"dt_tsuji\": {:.6g},\n  \"threads\": {},\n  \"state_hash\": "
+          "\"{:016x}\"\n}}\n",
+          n0, n0, steps, dem.time(), wall, double(n0) * double(steps) / wall, peak_rss_bytes(),
+          dem.pair_contacts(), mean_x, c.config.dt, c.dt_tsuji, threads, state_hash(q)));
   fmt::print("wrote {}/summary.json, particles_final.csv, case_resolved.toml\n", out.string());
 }
 }  // namespace
@@ -118,7 +124,8 @@ void add_run_commands(CLI::App& app) {
   check->callback([c] {
     DemCase dem;
     load_case(*c, dem);
-    fmt::print("{}: ok (dt = {:.4g} s, Tsuji bound {:.4g} s)\n", c->case_path, dem.config.dt, dem.dt_tsuji);
+    fmt::print("{}: ok (dt = {:.4g} s, Tsuji bound {:.4g} s)\n", c->case_path, dem.config.dt,
+               dem.dt_tsuji);
   });
 }
 

@@ -29,8 +29,10 @@ struct PairBatch {
 
 // Evaluates pairs k .. k + width(T) of the batch and stores their force and torque on i.
 template <class T>
-void pair_contacts(const ParticleStore& p, NeighbourList& nl, PairBatch& b, std::size_t k,
-                   const LinearSpringDashpot::Coefficients& law, double dt) {
+[[gnu::always_inline]] inline void pair_contacts(const ParticleStore& p, NeighbourList& nl,
+                                                 PairBatch& b, std::size_t k,
+                                                 const LinearSpringDashpot::Coefficients& law,
+                                                 double dt) {
   const std::uint32_t* i = b.i.data() + k;
   const std::uint32_t* j = b.j.data() + k;
   const std::uint32_t* slot = b.slot.data() + k;
@@ -61,8 +63,8 @@ void pair_contacts(const ParticleStore& p, NeighbourList& nl, PairBatch& b, std:
 
   Vec3<T> xi{gather<T>(nl.xi_x.data(), slot), gather<T>(nl.xi_y.data(), slot),
              gather<T>(nl.xi_z.data(), slot)};
-  const auto res = LinearSpringDashpot::evaluate(law, delta > T(0.0), n, delta, sqrt_m_eff, r_i,
-                                                 v_rel, xi, dt);
+  const auto res =
+      LinearSpringDashpot::evaluate(law, delta > T(0.0), n, delta, sqrt_m_eff, r_i, v_rel, xi, dt);
   simd::scatter_narrowed(nl.xi_x.data(), slot, xi.x);
   simd::scatter_narrowed(nl.xi_y.data(), slot, xi.y);
   simd::scatter_narrowed(nl.xi_z.data(), slot, xi.z);
@@ -99,6 +101,81 @@ LinearSpringDashpot::Result<double> wall_contact(NeighbourList& nl, std::uint32_
 // Particles are processed in blocks whose touching pairs fill about this many batch entries.
 constexpr std::size_t kBatchTarget = 512;
 
+// Phase 1: collects the touching pairs of particles [first, ...) into b until about
+// kBatchTarget are found; contacts that ended lose their history. Returns the end of the block.
+[[gnu::noinline]] std::uint32_t find_touching(const ParticleStore& p, NeighbourList& nl,
+                                              PairBatch& b, std::uint32_t first, std::uint32_t end,
+                                              std::size_t& count) {
+  const auto n = static_cast<std::uint32_t>(p.size());
+  std::uint32_t i = first;
+  count = 0;
+  for (; i < end && count < kBatchTarget; ++i) {
+    const std::uint32_t s_begin = nl.offsets[i], s_end = nl.offsets[i + 1];
+    if (b.i.size() < count + (s_end - s_begin)) b.resize(2 * (count + (s_end - s_begin)));
+    const double xi = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i];
+    for (std::uint32_t s = s_begin; s < s_end; ++s) {
+      const std::uint32_t j = nl.partner[s];
+      if (j >= n) break;  // walls come last
+      const double dx = xi - p.x[j], dy = yi - p.y[j], dz = zi - p.z[j];
+      const double reach = ri + double(p.radius[j]);
+      const bool touching = dx * dx + dy * dy + dz * dz < reach * reach;
+      b.i[count] = i;  // written always, kept only if touching: no branch to mispredict
+      b.j[count] = j;
+      b.slot[count] = s;
+      count += touching;
+      if (!touching) nl.xi_x[s] = nl.xi_y[s] = nl.xi_z[s] = 0.0f;
+    }
+  }
+  return i;
+}
+
+// Phase 2: the contact law on every collected pair, a vector of pairs at a time.
+[[gnu::noinline]] void evaluate_pairs(const ParticleStore& p, NeighbourList& nl, PairBatch& b,
+                                      std::size_t count,
+                                      const LinearSpringDashpot::Coefficients& law, double dt) {
+  std::size_t k = 0;
+  for (; k + simd::kWidth <= count; k += simd::kWidth)
+    pair_contacts<simd::Batch>(p, nl, b, k, law, dt);
+  for (; k < count; ++k) pair_contacts<double>(p, nl, b, k, law, dt);
+}
+
+// Phase 3: each particle of [first, last) sums its pairs in list order, then its walls.
+[[gnu::noinline]] void sum_forces(ParticleStore& p, NeighbourList& nl, const PairBatch& b,
+                                  std::size_t count, std::uint32_t first, std::uint32_t last,
+                                  const BoxWalls& walls,
+                                  const LinearSpringDashpot::Coefficients& law, double dt) {
+  const auto n = static_cast<std::uint32_t>(p.size());
+  std::size_t k = 0;
+  for (std::uint32_t i = first; i < last; ++i) {
+    Vec3<double> f{0.0, 0.0, 0.0}, t{0.0, 0.0, 0.0};
+    for (; k < count && b.i[k] == i; ++k) {
+      f += Vec3<double>{b.fx[k], b.fy[k], b.fz[k]};
+      t += Vec3<double>{b.tx[k], b.ty[k], b.tz[k]};
+    }
+    const std::uint32_t s_begin = nl.offsets[i], s_end = nl.offsets[i + 1];
+    if (s_end > s_begin && nl.partner[s_end - 1] >= n) {
+      std::uint32_t s = s_end;
+      while (s > s_begin && nl.partner[s - 1] >= n) --s;
+      const Own own{{p.x[i], p.y[i], p.z[i]},
+                    {p.vx[i], p.vy[i], p.vz[i]},
+                    {p.wx[i], p.wy[i], p.wz[i]},
+                    double(p.radius[i]),
+                    double(p.inv_mass[i])};
+      for (; s < s_end; ++s) {
+        const auto r = wall_contact(nl, s, nl.partner[s] - n, walls, own, law, dt);
+        f += r.force;
+        t += r.torque;
+      }
+    }
+    p.fx[i] = f.x;
+    p.fy[i] = f.y;
+    p.fz[i] = f.z;
+    p.tx[i] = t.x;
+    p.ty[i] = t.y;
+    p.tz[i] = t.z;
+  }
+}
+
 }  // namespace
 
 void contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
@@ -106,63 +183,11 @@ void contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
   const auto n = static_cast<std::uint32_t>(p.size());
   tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, n, 1024), [&](const auto& range) {
     PairBatch b;
-    std::uint32_t first = range.begin();
-    while (first < range.end()) {
-      // Phase 1: the touching pairs of a block of particles (most list entries are only within
-      // the skin); contacts that ended lose their history.
-      std::uint32_t last = first;
+    for (std::uint32_t first = range.begin(); first < range.end();) {
       std::size_t count = 0;
-      while (last < range.end() && count < kBatchTarget) {
-        const std::uint32_t i = last++;
-        const std::uint32_t s_end = nl.offsets[i + 1];
-        if (b.i.size() < count + (s_end - nl.offsets[i])) b.resize(2 * (count + (s_end - nl.offsets[i])));
-        const double xi = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i];
-        for (std::uint32_t s = nl.offsets[i]; s < s_end; ++s) {
-          const std::uint32_t j = nl.partner[s];
-          if (j >= n) break;  // walls come last
-          const double dx = xi - p.x[j], dy = yi - p.y[j], dz = zi - p.z[j];
-          const double reach = ri + double(p.radius[j]);
-          const bool touching = dx * dx + dy * dy + dz * dz < reach * reach;
-          b.i[count] = i;
-          b.j[count] = j;
-          b.slot[count] = s;
-          count += touching;
-          if (!touching) nl.xi_x[s] = nl.xi_y[s] = nl.xi_z[s] = 0.0f;
-        }
-      }
-      // Phase 2: the contact law on every touching pair of the block.
-      std::size_t k = 0;
-      for (; k + simd::kWidth <= count; k += simd::kWidth) pair_contacts<simd::Batch>(p, nl, b, k, law, dt);
-      for (; k < count; ++k) pair_contacts<double>(p, nl, b, k, law, dt);
-      // Phase 3: each particle sums its pairs in list order, then its walls.
-      k = 0;
-      for (std::uint32_t i = first; i < last; ++i) {
-        Vec3<double> f{0.0, 0.0, 0.0}, t{0.0, 0.0, 0.0};
-        for (; k < count && b.i[k] == i; ++k) {
-          f += Vec3<double>{b.fx[k], b.fy[k], b.fz[k]};
-          t += Vec3<double>{b.tx[k], b.ty[k], b.tz[k]};
-        }
-        std::uint32_t s = nl.offsets[i + 1];
-        while (s > nl.offsets[i] && nl.partner[s - 1] >= n) --s;
-        if (s < nl.offsets[i + 1]) {
-          const Own own{{p.x[i], p.y[i], p.z[i]},
-                        {p.vx[i], p.vy[i], p.vz[i]},
-                        {p.wx[i], p.wy[i], p.wz[i]},
-                        double(p.radius[i]),
-                        double(p.inv_mass[i])};
-          for (; s < nl.offsets[i + 1]; ++s) {
-            const auto r = wall_contact(nl, s, nl.partner[s] - n, walls, own, law, dt);
-            f += r.force;
-            t += r.torque;
-          }
-        }
-        p.fx[i] = f.x;
-        p.fy[i] = f.y;
-        p.fz[i] = f.z;
-        p.tx[i] = t.x;
-        p.ty[i] = t.y;
-        p.tz[i] = t.z;
-      }
+      const std::uint32_t last = find_touching(p, nl, b, first, range.end(), count);
+      evaluate_pairs(p, nl, b, count, law, dt);
+      sum_forces(p, nl, b, count, first, last, walls, law, dt);
       first = last;
     }
   });

@@ -14,7 +14,9 @@
 namespace pollen {
 
 DemSystem::DemSystem(const DemConfig& config, ParticleStore particles)
-    : m_config(config), m_law(LinearSpringDashpot::prepare(config.contact)), m_p(std::move(particles)) {
+    : m_config(config),
+      m_law(LinearSpringDashpot::prepare(config.contact)),
+      m_p(std::move(particles)) {
   if (!(m_config.dt > 0.0)) throw std::invalid_argument("dem time step must be positive");
   if (!(m_config.skin >= 0.0)) throw std::invalid_argument("neighbour skin must be >= 0");
   m_p.resize(m_p.size());
@@ -50,13 +52,15 @@ void DemSystem::rebuild() {
         return m;
       },
       [](double a, double b) { return std::max(a, b); });
-  const CellGrid grid = CellGrid::over_box(m_config.box, std::max(2.0 * r_max + m_config.skin, 1e-12));
+  const CellGrid grid =
+      CellGrid::over_box(m_config.box, std::max(2.0 * r_max + m_config.skin, 1e-12));
   const bool removing = m_removed.size() == n_old;
 
   m_keys.resize(n_old);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n_old, 1 << 14), [&](const auto& r) {
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
-      m_keys[i] = removing && m_removed[i] ? grid.cell_count() : grid.key_of(m_p.x[i], m_p.y[i], m_p.z[i]);
+      m_keys[i] =
+          removing && m_removed[i] ? grid.cell_count() : grid.key_of(m_p.x[i], m_p.y[i], m_p.z[i]);
     }
   });
   m_cells.sort(grid, m_keys);
@@ -110,8 +114,8 @@ std::size_t DemSystem::pair_contacts() const {
 }
 
 std::size_t DemSystem::bytes() const {
-  return m_p.bytes() + m_cells.bytes() + m_list.bytes() + m_old_list.bytes() + m_keys.capacity() * 8 +
-         m_new_of_old.capacity() * 4 + m_permute_tmp_d.capacity() * 8 +
+  return m_p.bytes() + m_cells.bytes() + m_list.bytes() + m_old_list.bytes() +
+         m_keys.capacity() * 8 + m_new_of_old.capacity() * 4 + m_permute_tmp_d.capacity() * 8 +
          m_permute_tmp_f.capacity() * 4 + m_permute_tmp_u.capacity() * 4;
 }
 

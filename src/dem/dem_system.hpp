@@ -18,10 +18,10 @@ namespace pollen {
 
 struct DemConfig {
   LinearSpringDashpot::Params contact;
-  double dt = 3.7e-6;                                 // [s]
-  Vec3<double> gravity{0.0, 0.0, -9.8};               // [m/s^2]
-  Vec3<double> frame_acceleration{0.0, 0.0, 0.0};     // of the box [m/s^2]; body force -m a
-  double skin = 17.5e-6;                              // neighbour-list skin [m]
+  double dt = 3.7e-6;                              // [s]
+  Vec3<double> gravity{0.0, 0.0, -9.8};            // [m/s^2]
+  Vec3<double> frame_acceleration{0.0, 0.0, 0.0};  // of the box [m/s^2]; body force -m a
+  double skin = 17.5e-6;                           // neighbour-list skin [m]
   BoxWalls box;
 };
 
@@ -43,9 +43,7 @@ class DemSystem {
   void remove(const std::vector<std::uint8_t>& mask);
 
   /// Uniform acceleration felt by every particle besides contacts: g - a_frame.
-  Vec3<double> body_acceleration() const {
-    return m_config.gravity - m_config.frame_acceleration;
-  }
+  Vec3<double> body_acceleration() const { return m_config.gravity - m_config.frame_acceleration; }
   void set_frame_acceleration(const Vec3<double>& a) { m_config.frame_acceleration = a; }
 
   const DemConfig& config() const { return m_config; }

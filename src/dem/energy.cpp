@@ -22,7 +22,8 @@ EnergyBudget energy_budget(const DemSystem& dem) {
     const double wx = p.wx[i] + half_dt * p.tx[i] * inv_i;
     const double wy = p.wy[i] + half_dt * p.ty[i] * inv_i;
     const double wz = p.wz[i] + half_dt * p.tz[i] * inv_i;
-    e.kinetic += 0.5 * m * (vx * vx + vy * vy + vz * vz) + 0.5 * inertia * (wx * wx + wy * wy + wz * wz);
+    e.kinetic +=
+        0.5 * m * (vx * vx + vy * vy + vz * vz) + 0.5 * inertia * (wx * wx + wy * wy + wz * wz);
     e.gravitational -= m * (g.x * p.x[i] + g.y * p.y[i] + g.z * p.z[i]);
     for (std::uint32_t s = nl.offsets[i]; s < nl.offsets[i + 1]; ++s) {
       const std::uint32_t j = nl.partner[s];

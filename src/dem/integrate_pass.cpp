@@ -32,9 +32,12 @@ double integrate_pass(ParticleStore& p, const Vec3<double>& g, double dt) {
           lane.store(p.z.data(), drift(lane.load(p.z.data()), vz, dt));
           const T inv_i = inverse_inertia(inv_m, lane.load(p.radius.data()));
           const T zero(0.0);
-          lane.store(p.wx.data(), kick(lane.load(p.wx.data()), lane.load(p.tx.data()), inv_i, zero, dt));
-          lane.store(p.wy.data(), kick(lane.load(p.wy.data()), lane.load(p.ty.data()), inv_i, zero, dt));
-          lane.store(p.wz.data(), kick(lane.load(p.wz.data()), lane.load(p.tz.data()), inv_i, zero, dt));
+          lane.store(p.wx.data(),
+                     kick(lane.load(p.wx.data()), lane.load(p.tx.data()), inv_i, zero, dt));
+          lane.store(p.wy.data(),
+                     kick(lane.load(p.wy.data()), lane.load(p.ty.data()), inv_i, zero, dt));
+          lane.store(p.wz.data(),
+                     kick(lane.load(p.wz.data()), lane.load(p.tz.data()), inv_i, zero, dt));
           const T speed2 = vx * vx + vy * vy + vz * vz;
           acc = std::max(acc, simd::lane_max(speed2));
         });

@@ -29,10 +29,11 @@ namespace {
 Workload make_bed(std::size_t n) {
   const double d = kPaperDiameter, r = 0.5 * d;
   const double mass = sphere_mass(d, kPaperDensity);
-  const double nn = (1.0 - 1e-7) * d;        // nearest-neighbour distance
+  const double nn = (1.0 - 1e-7) * d;         // nearest-neighbour distance
   const double a = std::numbers::sqrt2 * nn;  // cubic FCC cell edge
   constexpr int kCellsHigh = 10;
-  const auto m = static_cast<int>(std::max(1.0, std::round(std::sqrt(double(n) / (4.0 * kCellsHigh)))));
+  const auto m =
+      static_cast<int>(std::max(1.0, std::round(std::sqrt(double(n) / (4.0 * kCellsHigh)))));
   Workload w{paper_particle_config(), {}};
   // The lattice spans (m - 1/2) a per horizontal axis; walls touch the outer particles.
   const double side = (m - 0.5) * a + d;
@@ -47,7 +48,8 @@ Workload make_bed(std::size_t n) {
     for (int j = 0; j < m; ++j)
       for (int i = 0; i < m; ++i)
         for (const auto& b : basis) {
-          w.particles.add(r + (i + b[0]) * a, r + (j + b[1]) * a, r + (k + b[2]) * a, r, mass, id++);
+          w.particles.add(r + (i + b[0]) * a, r + (j + b[1]) * a, r + (k + b[2]) * a, r, mass,
+                          id++);
         }
   return w;
 }

@@ -23,7 +23,8 @@ std::string type_name(const toml::node& n) {
 
 void collect_keys(const toml::table& t, const std::string& prefix, std::vector<std::string>& out) {
   for (const auto& [k, v] : t) {
-    const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    const std::string key =
+        prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
     if (const auto* sub = v.as_table()) {
       collect_keys(*sub, key, out);
     } else {
@@ -73,7 +74,9 @@ const toml::node* CaseFile::find(const std::string& key) const {
   return node;
 }
 
-bool CaseFile::has(const std::string& key) const { return find(key) != nullptr; }
+bool CaseFile::has(const std::string& key) const {
+  return find(key) != nullptr;
+}
 
 void CaseFile::set(const std::string& assignment) {
   const auto eq = assignment.find('=');
@@ -112,7 +115,8 @@ void CaseFile::record(const std::string& key, toml::node&& value) {
   t->insert_or_assign(parts.back(), std::move(value));
 }
 
-double CaseFile::number(const std::string& key, std::optional<double> fallback, double lo, double hi) {
+double CaseFile::number(const std::string& key, std::optional<double> fallback, double lo,
+                        double hi) {
   const toml::node* n = find(key);
   double v;
   if (!n) {

@@ -2,14 +2,14 @@
 // A TOML case file with strict key checking. Every key the solver reads is looked up through
 // this class; keys present in the file but never read are errors (a typo must not silently
 // run the wrong physics). Errors name the file, the line and the dotted key.
+#include <toml++/toml.h>
+
 #include <array>
 #include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <toml++/toml.h>
 
 namespace pollen {
 

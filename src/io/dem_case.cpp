@@ -25,7 +25,8 @@ DemCase read_dem_case(CaseFile& f) {
   c.layer.hi = f.vec3("particles.layer.hi");
   c.layer.solid_fraction = f.number("particles.layer.solid_fraction", std::nullopt, 1e-9, 0.30);
   c.layer.seed = static_cast<std::uint64_t>(f.integer("particles.layer.seed", 1, 0));
-  c.layer.max_particles = static_cast<std::size_t>(f.integer("particles.layer.max_particles", 0, 0));
+  c.layer.max_particles =
+      static_cast<std::size_t>(f.integer("particles.layer.max_particles", 0, 0));
   for (int a = 0; a < 3; ++a) {
     if (c.layer.lo[a] < lo[a] || c.layer.hi[a] > hi[a] || !(c.layer.hi[a] > c.layer.lo[a]))
       f.fail("particles.layer.hi", "the layer region must lie inside the box");
@@ -50,9 +51,10 @@ DemCase read_dem_case(CaseFile& f) {
   c.max_dt_over_tsuji = f.number("dem.max_dt_over_tsuji", 1.0, 1e-6, 100.0);
   c.dt_tsuji = tsuji_time_step(sphere_mass(d, rho), k.k_n);
   if (c.config.dt > c.max_dt_over_tsuji * c.dt_tsuji) {
-    f.fail("time.dt", fmt::format("{:.4g} s exceeds {} x the Tsuji bound (paper Eq. 6) {:.4g} s; raise "
-                                  "dem.max_dt_over_tsuji to allow it",
-                                  c.config.dt, c.max_dt_over_tsuji, c.dt_tsuji));
+    f.fail("time.dt",
+           fmt::format("{:.4g} s exceeds {} x the Tsuji bound (paper Eq. 6) {:.4g} s; raise "
+                       "dem.max_dt_over_tsuji to allow it",
+                       c.config.dt, c.max_dt_over_tsuji, c.dt_tsuji));
   }
   return c;
 }

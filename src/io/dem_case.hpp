@@ -11,8 +11,8 @@ namespace pollen {
 struct DemCase {
   DemConfig config;
   LayerSpec layer;
-  double t_end = 0.0;           // [s]
-  double dt_tsuji = 0.0;        // paper Eq. 6 for the particle [s]
+  double t_end = 0.0;     // [s]
+  double dt_tsuji = 0.0;  // paper Eq. 6 for the particle [s]
   double max_dt_over_tsuji = 1.0;
   std::string description;
 };

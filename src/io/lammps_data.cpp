@@ -10,15 +10,18 @@ namespace pollen {
 void write_lammps_data(const std::string& path, const ParticleStore& p, const BoxWalls& box,
                        const std::string& title) {
   auto out = fmt::output_file(path);
-  out.print("LAMMPS data file written by pollen ({})\n\n{} atoms\n1 atom types\n\n", title, p.size());
+  out.print("LAMMPS data file written by pollen ({})\n\n{} atoms\n1 atom types\n\n", title,
+            p.size());
   const char* names[3] = {"x", "y", "z"};
-  for (int a = 0; a < 3; ++a) out.print("{:.17g} {:.17g} {}lo {}hi\n", box.lo[a], box.hi[a], names[a], names[a]);
+  for (int a = 0; a < 3; ++a)
+    out.print("{:.17g} {:.17g} {}lo {}hi\n", box.lo[a], box.hi[a], names[a], names[a]);
   out.print("\nAtoms\n\n");
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double d = 2.0 * double(p.radius[i]);
     const double volume = std::numbers::pi / 6.0 * d * d * d;
     const double density = 1.0 / (double(p.inv_mass[i]) * volume);
-    out.print("{} 1 {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", p.id[i] + 1, d, density, p.x[i], p.y[i], p.z[i]);
+    out.print("{} 1 {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", p.id[i] + 1, d, density, p.x[i],
+              p.y[i], p.z[i]);
   }
   out.print("\nVelocities\n\n");
   for (std::size_t i = 0; i < p.size(); ++i) {

@@ -18,14 +18,18 @@ CellGrid CellGrid::over_box(const BoxWalls& box, double cell_size) {
   g.inv_h = 1.0 / cell_size;
   for (unsigned a = 0; a < 3; ++a) {
     const double extent = box.hi[a] - box.lo[a];
-    g.dims[a] = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::floor(extent / cell_size)));
+    g.dims[a] =
+        std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::floor(extent / cell_size)));
   }
   // Cells may be larger than cell_size (floor) but never smaller, so neighbours stay adjacent.
-  if (g.cell_count() >= (std::uint64_t{1} << 62)) throw std::invalid_argument("cell grid too large");
+  if (g.cell_count() >= (std::uint64_t{1} << 62))
+    throw std::invalid_argument("cell grid too large");
   return g;
 }
 
-unsigned CellGrid::key_bits() const { return static_cast<unsigned>(std::bit_width(cell_count())); }
+unsigned CellGrid::key_bits() const {
+  return static_cast<unsigned>(std::bit_width(cell_count()));
+}
 
 void CellList::sort(const CellGrid& grid, std::vector<std::uint64_t>& keys) {
   m_grid = grid;
@@ -34,7 +38,8 @@ void CellList::sort(const CellGrid& grid, std::vector<std::uint64_t>& keys) {
   std::iota(m_order.begin(), m_order.end(), 0u);
   radix_sort(keys, m_order, grid.key_bits(), m_scratch);
   const std::uint64_t dead = grid.cell_count();
-  m_live = static_cast<std::size_t>(std::lower_bound(keys.begin(), keys.end(), dead) - keys.begin());
+  m_live =
+      static_cast<std::size_t>(std::lower_bound(keys.begin(), keys.end(), dead) - keys.begin());
 
   // Occupied cells: a cell starts where the key changes. Counted per fixed chunk, then filled,
   // so the arrays come out the same for any thread count.

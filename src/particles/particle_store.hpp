@@ -6,7 +6,6 @@
 // computation with them is done in double.
 #include <cstdint>
 #include <vector>
-
 #include <xsimd/xsimd.hpp>
 
 namespace pollen {
@@ -15,14 +14,14 @@ template <class T>
 using Column = std::vector<T, xsimd::aligned_allocator<T>>;
 
 struct ParticleStore {
-  Column<double> x, y, z;        // centre position        [m]
-  Column<double> vx, vy, vz;     // velocity (half step)    [m/s]
-  Column<double> wx, wy, wz;     // angular velocity        [rad/s]
-  Column<double> fx, fy, fz;     // contact force           [N]
-  Column<double> tx, ty, tz;     // contact torque          [N m]
-  Column<float> radius;          // [m]
-  Column<float> inv_mass;        // [1/kg]
-  Column<std::uint32_t> id;      // stable id, survives sorting and removal
+  Column<double> x, y, z;     // centre position        [m]
+  Column<double> vx, vy, vz;  // velocity (half step)    [m/s]
+  Column<double> wx, wy, wz;  // angular velocity        [rad/s]
+  Column<double> fx, fy, fz;  // contact force           [N]
+  Column<double> tx, ty, tz;  // contact torque          [N m]
+  Column<float> radius;       // [m]
+  Column<float> inv_mass;     // [1/kg]
+  Column<std::uint32_t> id;   // stable id, survives sorting and removal
 
   std::size_t size() const { return x.size(); }
 

@@ -58,8 +58,10 @@ TEST(CaseFile, WrongTypeAndRangeAreErrors) {
   std::string text = kCase;
   text.replace(text.find("friction = 0.3"), 14, "friction = \"high\"");
   EXPECT_NE(error_of(text).find("key 'contact.friction': expected a number"), std::string::npos);
-  EXPECT_NE(error_of(kCase, {"contact.restitution=1.5"}).find("contact.restitution"), std::string::npos);
-  EXPECT_NE(error_of(kCase, {"particles.layer.hi=[0.02, 0.01, 0.002]"}).find("inside the box"), std::string::npos);
+  EXPECT_NE(error_of(kCase, {"contact.restitution=1.5"}).find("contact.restitution"),
+            std::string::npos);
+  EXPECT_NE(error_of(kCase, {"particles.layer.hi=[0.02, 0.01, 0.002]"}).find("inside the box"),
+            std::string::npos);
 }
 
 TEST(CaseFile, SyntaxErrorNamesTheLine) {

@@ -25,7 +25,9 @@ TEST(ContactHistory, SurvivesResortAndRemovalAndEndsWithContact) {
   // Ids 0 and 1 overlap slightly and shear past each other along x; id 2 is far away at the
   // other end of the box so that the sort order differs from the id order.
   add_sphere(p, {.x = 1.9e-3, .y = 1e-3, .z = 1e-3, .radius = r, .density = 1000});
-  add_sphere(p, {.x = 1e-3, .y = 1e-3, .z = 1e-3 + 2 * r - 1e-8, .vx = 1e-3, .radius = r, .density = 1000});
+  add_sphere(
+      p,
+      {.x = 1e-3, .y = 1e-3, .z = 1e-3 + 2 * r - 1e-8, .vx = 1e-3, .radius = r, .density = 1000});
   add_sphere(p, {.x = 1e-3, .y = 1e-3, .z = 1e-3, .vx = -1e-3, .radius = r, .density = 1000});
   for (auto& id : p.id) id = (id + 1) % 3;  // ids: 1, 2, 0
   DemConfig c = free_space_config(law, 1e-7, box);

@@ -85,17 +85,18 @@ TEST(LinearSpringDashpot, VectorLanesEqualScalarBitForBit) {
   }
   Vec3<B> xi{B::load_unaligned(xx), B::load_unaligned(xy), B::load_unaligned(xz)};
   const B d = B::load_unaligned(delta);
-  const auto rv = Law::evaluate(c, d > B(0.0), Vec3<B>{B::load_unaligned(nx), B::load_unaligned(ny), B::load_unaligned(nz)},
-                                d, B::load_unaligned(sm), B(35e-6),
-                                Vec3<B>{B::load_unaligned(vx), B::load_unaligned(vy), B::load_unaligned(vz)}, xi, 1e-6);
+  const auto rv = Law::evaluate(
+      c, d > B(0.0), Vec3<B>{B::load_unaligned(nx), B::load_unaligned(ny), B::load_unaligned(nz)},
+      d, B::load_unaligned(sm), B(35e-6),
+      Vec3<B>{B::load_unaligned(vx), B::load_unaligned(vy), B::load_unaligned(vz)}, xi, 1e-6);
   alignas(64) double fx[W], ty[W], xi_out[W];
   rv.force.x.store_aligned(fx);
   rv.torque.y.store_aligned(ty);
   xi.x.store_aligned(xi_out);
   for (std::size_t k = 0; k < W; ++k) {
     Vec3<double> xs{xx[k], xy[k], xz[k]};
-    const auto rs = Law::evaluate(c, delta[k] > 0.0, Vec3<double>{nx[k], ny[k], nz[k]}, delta[k], sm[k], 35e-6,
-                                  Vec3<double>{vx[k], vy[k], vz[k]}, xs, 1e-6);
+    const auto rs = Law::evaluate(c, delta[k] > 0.0, Vec3<double>{nx[k], ny[k], nz[k]}, delta[k],
+                                  sm[k], 35e-6, Vec3<double>{vx[k], vy[k], vz[k]}, xs, 1e-6);
     EXPECT_EQ(fx[k], rs.force.x) << "lane " << k;
     EXPECT_EQ(ty[k], rs.torque.y) << "lane " << k;
     EXPECT_EQ(xi_out[k], xs.x) << "lane " << k;

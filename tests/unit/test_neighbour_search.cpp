@@ -16,7 +16,8 @@
 namespace pollen::test {
 namespace {
 
-using PartnerSet = std::set<std::pair<std::uint32_t, std::uint32_t>>;  // (id, partner id or 1e9+wall)
+using PartnerSet =
+    std::set<std::pair<std::uint32_t, std::uint32_t>>;  // (id, partner id or 1e9+wall)
 constexpr std::uint32_t kWallTag = 1000000000u;
 
 PartnerSet from_list(const DemSystem& dem) {
@@ -46,7 +47,8 @@ PartnerSet brute_force(const ParticleStore& p, const BoxWalls& box, double skin)
     }
     const double pos[3] = {p.x[i], p.y[i], p.z[i]};
     for (unsigned w = 0; w < BoxWalls::kCount; ++w) {
-      if (box.gap(w, pos[BoxWalls::axis(w)]) < double(p.radius[i]) + skin) out.insert({p.id[i], kWallTag + w});
+      if (box.gap(w, pos[BoxWalls::axis(w)]) < double(p.radius[i]) + skin)
+        out.insert({p.id[i], kWallTag + w});
     }
   }
   return out;
@@ -84,9 +86,11 @@ TEST(NeighbourSearch, ParticlesOnAndOutsideWallsMatchBruteForce) {
   box.hi = {1e-3, 1e-3, 3e-3};
   std::uint32_t id = 0;
   const double r = 35e-6;
-  for (double x : {box.lo[0] - 20e-6, box.lo[0], box.lo[0] + r, 0.0, box.hi[0] - r, box.hi[0], box.hi[0] + 30e-6})
+  for (double x : {box.lo[0] - 20e-6, box.lo[0], box.lo[0] + r, 0.0, box.hi[0] - r, box.hi[0],
+                   box.hi[0] + 30e-6})
     for (double y : {box.lo[1], box.lo[1] + 40e-6, 0.5e-3, box.hi[1] - 10e-6, box.hi[1]})
-      for (double z : {box.lo[2] - 1e-6, box.lo[2] + 50e-6, 2.5e-3, box.hi[2]}) p.add(x, y, z, r, 1e-10, id++);
+      for (double z : {box.lo[2] - 1e-6, box.lo[2] + 50e-6, 2.5e-3, box.hi[2]})
+        p.add(x, y, z, r, 1e-10, id++);
   check(std::move(p), box, 5e-6);
 }
 
@@ -97,8 +101,11 @@ TEST(NeighbourSearch, FullScaleVirtualGridOf3Point7BillionCells) {
   const double r = 35e-6;
   std::uint32_t id = 0;
   // Clusters at opposite corners, the centre and along the x = L / x = 0 row ends.
-  const double centres[][3] = {{1e-4, 1e-4, 1e-4}, {0.2 - 1e-4, 0.08 - 1e-4, 0.08 - 1e-4}, {0.1, 0.04, 0.04},
-                               {0.2 - 5e-5, 0.04, 0.04}, {5e-5, 0.04 + 80e-6, 0.04}};
+  const double centres[][3] = {{1e-4, 1e-4, 1e-4},
+                               {0.2 - 1e-4, 0.08 - 1e-4, 0.08 - 1e-4},
+                               {0.1, 0.04, 0.04},
+                               {0.2 - 5e-5, 0.04, 0.04},
+                               {5e-5, 0.04 + 80e-6, 0.04}};
   for (const auto& c : centres) {
     for (int k = 0; k < 400; ++k) {
       const double px = std::clamp(c[0] + 4e-4 * (uniform01(9, 3 * id) - 0.5), 0.0, 0.2);

@@ -30,7 +30,13 @@ Shot floor_impact(const LinearSpringDashpot::Params& law, double R, double rho, 
                   double vt, double wy, double dt) {
   ParticleStore p;
   const double box = 100 * R;
-  add_sphere(p, {.x = box / 2, .y = box / 2, .z = R * 1.001, .vx = vt, .vz = -vn, .wy = wy, .radius = R,
+  add_sphere(p, {.x = box / 2,
+                 .y = box / 2,
+                 .z = R * 1.001,
+                 .vx = vt,
+                 .vz = -vn,
+                 .wy = wy,
+                 .radius = R,
                  .density = rho});
   DemConfig c = free_space_config(law, dt, box);
   c.skin = 0.01 * R;
@@ -66,8 +72,12 @@ TEST(ChungOoi, Test1ElasticNormalImpactOfTwoSpheres) {
   LinearSpringDashpot::Params law{.k_n = k, .k_t = k, .restitution = 1.0, .friction = 0.35};
   ParticleStore p;
   const double box = 20 * R;
-  add_sphere(p, {.x = box / 2 - 1.01 * R, .y = box / 2, .z = box / 2, .vx = v, .radius = R, .density = rho});
-  add_sphere(p, {.x = box / 2 + 1.01 * R, .y = box / 2, .z = box / 2, .vx = -v, .radius = R, .density = rho});
+  add_sphere(
+      p,
+      {.x = box / 2 - 1.01 * R, .y = box / 2, .z = box / 2, .vx = v, .radius = R, .density = rho});
+  add_sphere(
+      p,
+      {.x = box / 2 + 1.01 * R, .y = box / 2, .z = box / 2, .vx = -v, .radius = R, .density = rho});
   DemConfig c = free_space_config(law, tc / 1000, box);
   c.skin = 0.05 * R;
   DemSystem dem(c, std::move(p));
@@ -111,8 +121,8 @@ TEST(ChungOoi, Test3RestitutionSweep) {
   const double R = 0.0025, rho = 4000.0, v = 3.9, k = 1e6;
   const double m = sphere_mass(2 * R, rho);
   for (double e : {0.2, 0.4, 0.6, 0.8, 1.0}) {
-    LinearSpringDashpot::Params law{.k_n = k, .k_t = k, .restitution = e, .friction = 0.0,
-                                    .clip_attraction = false};
+    LinearSpringDashpot::Params law{
+        .k_n = k, .k_t = k, .restitution = e, .friction = 0.0, .clip_attraction = false};
     const double tc = contact_duration(m, k, LinearSpringDashpot::damping_ratio(e));
     const Shot s = floor_impact(law, R, rho, v, 0.0, 0.0, tc / 1000);
     EXPECT_NEAR(s.vz_after / v, e, 1e-3) << "e_in = " << e;
@@ -178,16 +188,20 @@ TEST(ChungOoi, Test4ObliqueImpactSlidingBranch) {
     const double e_n = s.vz_after / vn;
     const double e_t = s.vx_after / vt;
     EXPECT_NEAR(e_t, 1.0 - mu * (1.0 + e_n) / std::tan(th), 1e-6) << theta_deg;
-    EXPECT_NEAR(std::abs(s.wy_after), 2.5 * mu * (1.0 + e_n) * vn / R, 1e-6 * std::abs(s.wy_after)) << theta_deg;
+    EXPECT_NEAR(std::abs(s.wy_after), 2.5 * mu * (1.0 + e_n) * vn / R, 1e-6 * std::abs(s.wy_after))
+        << theta_deg;
     // Against the experiment (digitised), at the digitised angles.
     constexpr double kEtRange = 1.0, kOmegaRange = 650.0, kReboundRange = 100.0;  // axis ranges
-    EXPECT_NEAR(e_t, et_data.y[k_pt], std::max(0.016 * et_data.y[k_pt], 0.01 * kEtRange)) << theta_deg;
+    EXPECT_NEAR(e_t, et_data.y[k_pt], std::max(0.016 * et_data.y[k_pt], 0.01 * kEtRange))
+        << theta_deg;
     const double w_ref = std::abs(w_data.y[k_pt]);
-    EXPECT_NEAR(std::abs(s.wy_after), w_ref, std::max(0.022 * w_ref, 0.01 * kOmegaRange)) << theta_deg;
+    EXPECT_NEAR(std::abs(s.wy_after), w_ref, std::max(0.022 * w_ref, 0.01 * kOmegaRange))
+        << theta_deg;
     // Contact-point rebound angle: tan(theta_r) = (v_x - R w_y) / v_z after the impact.
     const double v_cp = s.vx_after - R * s.wy_after;
     const double rebound = std::atan2(v_cp, s.vz_after) * 180.0 / kPi;
-    EXPECT_NEAR(rebound, rb_data.y[k_pt], std::max(0.025 * std::abs(rb_data.y[k_pt]), 0.01 * kReboundRange))
+    EXPECT_NEAR(rebound, rb_data.y[k_pt],
+                std::max(0.025 * std::abs(rb_data.y[k_pt]), 0.01 * kReboundRange))
         << theta_deg;
     ++checked;
   }
@@ -200,11 +214,13 @@ TEST(ChungOoi, Test4ObliqueImpactSlidingBranch) {
 TEST(ChungOoi, SlideToRollAtFiveSevenths) {
   const double R = 35e-6, rho = 1000.0, k = 4.0, v0 = 0.05, g = 9.8;
   const double m = sphere_mass(2 * R, rho);
-  LinearSpringDashpot::Params law{.k_n = k, .k_t = 2.0 / 7.0 * k, .restitution = 0.5, .friction = 0.3};
+  LinearSpringDashpot::Params law{
+      .k_n = k, .k_t = 2.0 / 7.0 * k, .restitution = 0.5, .friction = 0.3};
   const double dt = contact_duration(m, k, LinearSpringDashpot::damping_ratio(0.5)) / 50;
   ParticleStore p;
   const double box = 2000 * R;
-  add_sphere(p, {.x = 10 * R, .y = box / 2, .z = R - m * g / k, .vx = v0, .radius = R, .density = rho});
+  add_sphere(
+      p, {.x = 10 * R, .y = box / 2, .z = R - m * g / k, .vx = v0, .radius = R, .density = rho});
   DemConfig c = free_space_config(law, dt, box);
   c.gravity = {0.0, 0.0, -g};
   c.skin = 0.1 * R;
@@ -231,16 +247,28 @@ TEST(ChungOoi, SlideToRollAtFiveSevenths) {
 // unchanged and the normal velocities rebound with e = 0.5. Round-off tolerances.
 TEST(ChungOoi, Test7EqualAndOppositeSpinsStayUnchanged) {
   const double R = 0.1, rho = 2700.0, v = 0.2, k = 1e6;
-  LinearSpringDashpot::Params law{.k_n = k, .k_t = k, .restitution = 0.5, .friction = 0.4,
-                                  .clip_attraction = false};
+  LinearSpringDashpot::Params law{
+      .k_n = k, .k_t = k, .restitution = 0.5, .friction = 0.4, .clip_attraction = false};
   const double m = sphere_mass(2 * R, rho);
   // dt = t_c/4000: the half-step dashpot velocity errs by O(dt/t_c) in e (see Test 3).
   const double dt = contact_duration(m / 2, k, LinearSpringDashpot::damping_ratio(0.5)) / 4000;
   for (double w : {0.175, 1.0, 5.0, 22.0}) {
     ParticleStore p;
     const double box = 20 * R;
-    add_sphere(p, {.x = box / 2 - 1.001 * R, .y = box / 2, .z = box / 2, .vx = v, .wz = w, .radius = R, .density = rho});
-    add_sphere(p, {.x = box / 2 + 1.001 * R, .y = box / 2, .z = box / 2, .vx = -v, .wz = -w, .radius = R, .density = rho});
+    add_sphere(p, {.x = box / 2 - 1.001 * R,
+                   .y = box / 2,
+                   .z = box / 2,
+                   .vx = v,
+                   .wz = w,
+                   .radius = R,
+                   .density = rho});
+    add_sphere(p, {.x = box / 2 + 1.001 * R,
+                   .y = box / 2,
+                   .z = box / 2,
+                   .vx = -v,
+                   .wz = -w,
+                   .radius = R,
+                   .density = rho});
     DemConfig c = free_space_config(law, dt, box);
     c.skin = 0.01 * R;
     DemSystem dem(c, std::move(p));

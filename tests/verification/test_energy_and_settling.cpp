@@ -56,8 +56,12 @@ TEST(Settling, DampedBedComesToRestWithSmallOverlaps) {
   c.contact.k_t = 2.0 / 7.0 * c.contact.k_n;
   c.box.lo = {0.0, 0.0, 0.0};
   c.box.hi = {30 * d, 30 * d, 60 * d};
-  LayerSpec layer{.lo = {0, 0, 10 * d}, .hi = {30 * d, 30 * d, 40 * d}, .solid_fraction = 0.15,
-                  .diameter = d, .density = kPaperDensity, .seed = 3};
+  LayerSpec layer{.lo = {0, 0, 10 * d},
+                  .hi = {30 * d, 30 * d, 40 * d},
+                  .solid_fraction = 0.15,
+                  .diameter = d,
+                  .density = kPaperDensity,
+                  .seed = 3};
   ParticleStore p;
   const std::size_t n = generate_layer(layer, p);
   ASSERT_GT(n, 2000u);
@@ -80,9 +84,9 @@ TEST(Settling, DampedBedComesToRestWithSmallOverlaps) {
       const std::uint32_t j = nl.partner[s];
       double overlap;
       if (j < q.size()) {
-        overlap = 2 * (double)q.radius[i] -
-                  std::sqrt((q.x[i] - q.x[j]) * (q.x[i] - q.x[j]) + (q.y[i] - q.y[j]) * (q.y[i] - q.y[j]) +
-                            (q.z[i] - q.z[j]) * (q.z[i] - q.z[j]));
+        overlap = 2 * (double)q.radius[i] - std::sqrt((q.x[i] - q.x[j]) * (q.x[i] - q.x[j]) +
+                                                      (q.y[i] - q.y[j]) * (q.y[i] - q.y[j]) +
+                                                      (q.z[i] - q.z[j]) * (q.z[i] - q.z[j]));
       } else {
         const unsigned wall = j - q.size();
         const double pos[3] = {q.x[i], q.y[i], q.z[i]};
@@ -92,8 +96,8 @@ TEST(Settling, DampedBedComesToRestWithSmallOverlaps) {
     }
   }
   std::cout << n << " particles settled at t = " << dem.time() << " s: kinetic energy " << ke / peak
-            << " of its peak, " << ke / double(n) / (m * g * d) << " m g d per particle; largest overlap "
-            << max_overlap / d << " d\n";
+            << " of its peak, " << ke / double(n) / (m * g * d)
+            << " m g d per particle; largest overlap " << max_overlap / d << " d\n";
   EXPECT_LT(ke, 1e-5 * peak);
   EXPECT_LT(max_overlap, 0.01 * d);
   EXPECT_GT(max_overlap, 0.0);  // it did settle into contact

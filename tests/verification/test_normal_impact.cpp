@@ -16,26 +16,37 @@ namespace {
 constexpr double kD = 70e-6, kRho = 1000.0, kKn = 4.0;
 
 struct ImpactResult {
-  double restitution;      // |v_n after| / |v_n before|
-  double contact_time;     // overlap > 0 [s]
-  double max_overlap;      // [m]
+  double restitution;   // |v_n after| / |v_n before|
+  double contact_time;  // overlap > 0 [s]
+  double max_overlap;   // [m]
   int steps_in_contact;
 };
 
 // Two equal spheres approaching along x at relative speed v (wall = false), or one sphere
 // moving onto the wall x = 0 at speed v (wall = true).
 ImpactResult head_on(bool wall, double e, double dt, bool clip, double v = 0.2) {
-  LinearSpringDashpot::Params law{.k_n = kKn, .k_t = kKn, .restitution = e, .friction = 0.3,
-                                  .clip_attraction = clip};
+  LinearSpringDashpot::Params law{
+      .k_n = kKn, .k_t = kKn, .restitution = e, .friction = 0.3, .clip_attraction = clip};
   const double r = 0.5 * kD;
   ParticleStore p;
   const double box = 40 * kD;
   const double gap = 0.5 * kD;  // free flight before contact
   if (wall) {
-    add_sphere(p, {.x = r + gap, .y = box / 2, .z = box / 2, .vx = -v, .radius = r, .density = kRho});
+    add_sphere(p,
+               {.x = r + gap, .y = box / 2, .z = box / 2, .vx = -v, .radius = r, .density = kRho});
   } else {
-    add_sphere(p, {.x = box / 2 - r - gap / 2, .y = box / 2, .z = box / 2, .vx = v / 2, .radius = r, .density = kRho});
-    add_sphere(p, {.x = box / 2 + r + gap / 2, .y = box / 2, .z = box / 2, .vx = -v / 2, .radius = r, .density = kRho});
+    add_sphere(p, {.x = box / 2 - r - gap / 2,
+                   .y = box / 2,
+                   .z = box / 2,
+                   .vx = v / 2,
+                   .radius = r,
+                   .density = kRho});
+    add_sphere(p, {.x = box / 2 + r + gap / 2,
+                   .y = box / 2,
+                   .z = box / 2,
+                   .vx = -v / 2,
+                   .radius = r,
+                   .density = kRho});
   }
   DemConfig c = free_space_config(law, dt, box);
   c.skin = 0.5 * kD;
@@ -68,8 +79,12 @@ ImpactResult head_on(bool wall, double e, double dt, bool clip, double v = 0.2) 
   return res;
 }
 
-double zeta_of(double e) { return LinearSpringDashpot::damping_ratio(e); }
-double mass() { return sphere_mass(kD, kRho); }
+double zeta_of(double e) {
+  return LinearSpringDashpot::damping_ratio(e);
+}
+double mass() {
+  return sphere_mass(kD, kRho);
+}
 
 TEST(NormalImpact, PairRestitutionAndDurationMatchDampedOscillator) {
   const double e = 0.9;
@@ -81,8 +96,9 @@ TEST(NormalImpact, PairRestitutionAndDurationMatchDampedOscillator) {
   EXPECT_NEAR(linear.contact_time, tc, 0.005 * tc);
   // Undamped-limit overlap v sqrt(m_eff/k) bounds the damped one from above.
   EXPECT_LT(linear.max_overlap, 0.2 * std::sqrt(mass() / 2 / kKn));
-  std::cout << "pair, dt = t_c/200: e = " << clipped.restitution << " (clipped), " << linear.restitution
-            << " (linear); t_c = " << linear.contact_time << " s vs " << tc << " s\n";
+  std::cout << "pair, dt = t_c/200: e = " << clipped.restitution << " (clipped), "
+            << linear.restitution << " (linear); t_c = " << linear.contact_time << " s vs " << tc
+            << " s\n";
 }
 
 TEST(NormalImpact, WallRestitutionAndDurationMatchDampedOscillator) {
@@ -93,15 +109,15 @@ TEST(NormalImpact, WallRestitutionAndDurationMatchDampedOscillator) {
   EXPECT_NEAR(clipped.restitution, e, 0.005 * e);
   EXPECT_NEAR(linear.restitution, e, 0.005 * e);
   EXPECT_NEAR(linear.contact_time, tc, 0.005 * tc);
-  std::cout << "wall, dt = t_c/200: e = " << clipped.restitution << " (clipped), " << linear.restitution
-            << " (linear); t_c = " << linear.contact_time << " s vs " << tc << " s\n";
+  std::cout << "wall, dt = t_c/200: e = " << clipped.restitution << " (clipped), "
+            << linear.restitution << " (linear); t_c = " << linear.contact_time << " s vs " << tc
+            << " s\n";
 }
 
 // Independent reference for coarse steps: the exact discrete map of the leapfrog scheme on the
 // 1-D two-body problem reduced to m_eff (the dashpot sees the half-step velocity, as in the
 // engine). Positions of the contact's approach are replayed from the same initial gap.
-double leapfrog_1d_restitution(double m_eff, double e, double dt, bool clip, double v,
-                               double gap) {
+double leapfrog_1d_restitution(double m_eff, double e, double dt, bool clip, double v, double gap) {
   const double eta = 2.0 * LinearSpringDashpot::damping_ratio(e) * std::sqrt(m_eff * kKn);
   double s = gap;  // surface separation (negative: overlap)
   double u = -v;   // rate of change of s (half step)
@@ -132,8 +148,8 @@ TEST(NormalImpact, RestitutionAtThePapersTimeStepMatchesDiscreteLeapfrogMap) {
   const double pair_ref = leapfrog_1d_restitution(mass() / 2, 0.9, dt, true, v, gap);
   const double wall_ref = leapfrog_1d_restitution(mass(), 0.9, dt, true, v, gap);
   std::cout << "paper dt 3.7e-6 s: pair e = " << pair.restitution << " (" << pair.steps_in_contact
-            << " steps in contact; 1-D map " << pair_ref << "), wall e = " << wall.restitution << " ("
-            << wall.steps_in_contact << " steps; 1-D map " << wall_ref << ")\n";
+            << " steps in contact; 1-D map " << pair_ref << "), wall e = " << wall.restitution
+            << " (" << wall.steps_in_contact << " steps; 1-D map " << wall_ref << ")\n";
   RecordProperty("pair_restitution_at_paper_dt", std::to_string(pair.restitution));
   RecordProperty("wall_restitution_at_paper_dt", std::to_string(wall.restitution));
   EXPECT_NEAR(pair.restitution, pair_ref, 1e-6);

@@ -19,8 +19,12 @@ ParticleStore run_layer(int threads) {
   DemConfig c = paper_particle_config();
   c.box.hi = {40 * d, 20 * d, 40 * d};
   c.frame_acceleration = {-2.0, 0.0, 0.0};
-  LayerSpec layer{.lo = {0, 0, 0}, .hi = {40 * d, 20 * d, 30 * d}, .solid_fraction = 0.2, .diameter = d,
-                  .density = kPaperDensity, .seed = 11};
+  LayerSpec layer{.lo = {0, 0, 0},
+                  .hi = {40 * d, 20 * d, 30 * d},
+                  .solid_fraction = 0.2,
+                  .diameter = d,
+                  .density = kPaperDensity,
+                  .seed = 11};
   ParticleStore p;
   generate_layer(layer, p);
   DemSystem dem(c, std::move(p));
