@@ -92,6 +92,7 @@ void BM_Walls(benchmark::State& st) {
 // re-sort costs. Reported separately: the neighbour build alone on an already sorted store.
 void BM_SortAndRebuild(benchmark::State& st) {
   DemSystem dem = make_system(kind_of(st), st.range(0), 0);
+  dem.rebuild();  // first touch of the buffers outside the timing, as in a running simulation
   for (auto _ : st) {
     dem.rebuild();
     benchmark::ClobberMemory();
@@ -113,6 +114,8 @@ void BM_NeighbourBuild(benchmark::State& st) {
   NeighbourList out, empty;
   NeighbourBuildScratch scratch;
   const std::vector<std::uint32_t> none;
+  build_neighbour_list(p, cells, dem.config().box, dem.config().skin, empty, none, none, out,
+                       scratch);
   for (auto _ : st) {
     build_neighbour_list(p, cells, dem.config().box, dem.config().skin, empty, none, none, out,
                          scratch);

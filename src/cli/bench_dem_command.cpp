@@ -35,22 +35,36 @@ void run_bench_dem(const BenchDemOptions& o) {
                       fmt::format("workload {}, {} particles", o.workload, w.particles.size()));
   }
   const std::size_t n = w.particles.size();
+  // Timed: the steps only (re-sorts and list rebuilds included), like LIGGGHTS' "Loop time";
+  // the first sort and list build are reported apart as setup.
+  const auto t_setup = std::chrono::steady_clock::now();
+  DemSystem dem(w.config, std::move(w.particles));
   const auto t0 = std::chrono::steady_clock::now();
-  DemSystem dem(w.config, std::move(w.particles));  // includes the first sort and list build
   for (std::uint64_t s = 0; s < o.steps; ++s) dem.step();
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  fmt::print(
-      "{{\"workload\": \"{}\", \"particles\": {}, \"steps\": {}, \"threads\": {}, \"seconds\": "
-      "{:.6g}, "
-      "\"particle_steps_per_second\": {:.6g}, \"peak_rss_bytes\": {}, \"bytes_per_particle\": "
-      "{:.1f}, "
-      "\"contacts\": {}, \"neighbour_slots\": {}, \"rebuilds\": {}, \"skin\": {:.6g}, "
-      "\"dt\": {:.6g}, \"state_hash\": \"{:016x}\"}}\n",
-      o.workload, n, o.steps, threads, seconds, double(n) * double(o.steps) / seconds,
-      peak_rss_bytes(), double(peak_rss_bytes()) / double(n), dem.pair_contacts(),
-      dem.neighbours().slots(), dem.rebuilds(), dem.config().skin, dem.config().dt,
-      state_hash(dem.particles()));
+  const auto t1 = std::chrono::steady_clock::now();
+  const double seconds = std::chrono::duration<double>(t1 - t0).count();
+  const double setup_seconds = std::chrono::duration<double>(t0 - t_setup).count();
+  const std::size_t rss = peak_rss_bytes();
+  std::string json;
+  auto field = [&json](const char* key, const std::string& value) {
+    json += fmt::format("{}\"{}\": {}", json.empty() ? "{" : ", ", key, value);
+  };
+  field("workload", fmt::format("\"{}\"", o.workload));
+  field("particles", fmt::format("{}", n));
+  field("steps", fmt::format("{}", o.steps));
+  field("threads", fmt::format("{}", threads));
+  field("seconds", fmt::format("{:.6g}", seconds));
+  field("setup_seconds", fmt::format("{:.6g}", setup_seconds));
+  field("particle_steps_per_second", fmt::format("{:.6g}", double(n) * double(o.steps) / seconds));
+  field("peak_rss_bytes", fmt::format("{}", rss));
+  field("bytes_per_particle", fmt::format("{:.1f}", double(rss) / double(n)));
+  field("contacts", fmt::format("{}", dem.pair_contacts()));
+  field("neighbour_slots", fmt::format("{}", dem.neighbours().slots()));
+  field("rebuilds", fmt::format("{}", dem.rebuilds()));
+  field("skin", fmt::format("{:.6g}", dem.config().skin));
+  field("dt", fmt::format("{:.6g}", dem.config().dt));
+  field("state_hash", fmt::format("\"{:016x}\"", state_hash(dem.particles())));
+  fmt::print("{}}}\n", json);
 }
 }  // namespace
 

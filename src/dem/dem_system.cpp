@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 #include "src/dem/contact_pass.hpp"
@@ -70,21 +71,27 @@ void DemSystem::rebuild() {
   m_new_of_old.assign(n_old, kRemoved);
   for (std::size_t i = 0; i < n; ++i) m_new_of_old[order[i]] = static_cast<std::uint32_t>(i);
 
-  auto permute = [&](auto& column, auto& tmp) {
-    tmp.resize(n);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1 << 14), [&](const auto& r) {
-      for (std::size_t i = r.begin(); i != r.end(); ++i) tmp[i] = column[order[i]];
-    });
-    column.swap(tmp);
-  };
+  // One scratch column serves every permutation: double columns swap with it; 4-byte columns
+  // are gathered into its bytes and copied back (memory per particle is a budget, see
+  // bench/README.md).
+  m_permute_tmp.resize(std::max(n, m_permute_tmp.size()));
   m_p.for_each_state_column([&](auto& column) {
     using V = typename std::decay_t<decltype(column)>::value_type;
     if constexpr (std::is_same_v<V, double>) {
-      permute(column, m_permute_tmp_d);
-    } else if constexpr (std::is_same_v<V, float>) {
-      permute(column, m_permute_tmp_f);
+      m_permute_tmp.resize(n);
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1 << 14), [&](const auto& r) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i) m_permute_tmp[i] = column[order[i]];
+      });
+      column.swap(m_permute_tmp);
     } else {
-      permute(column, m_permute_tmp_u);
+      static_assert(sizeof(V) <= sizeof(double));
+      auto* raw = reinterpret_cast<unsigned char*>(m_permute_tmp.data());
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1 << 14), [&](const auto& r) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i)
+          std::memcpy(raw + i * sizeof(V), &column[order[i]], sizeof(V));
+      });
+      std::memcpy(column.data(), raw, n * sizeof(V));
+      column.resize(n);
     }
   });
   for (auto* c : {&m_p.fx, &m_p.fy, &m_p.fz, &m_p.tx, &m_p.ty, &m_p.tz}) c->resize(n);
@@ -115,8 +122,7 @@ std::size_t DemSystem::pair_contacts() const {
 
 std::size_t DemSystem::bytes() const {
   return m_p.bytes() + m_cells.bytes() + m_list.bytes() + m_old_list.bytes() +
-         m_keys.capacity() * 8 + m_new_of_old.capacity() * 4 + m_permute_tmp_d.capacity() * 8 +
-         m_permute_tmp_f.capacity() * 4 + m_permute_tmp_u.capacity() * 4;
+         m_keys.capacity() * 8 + m_new_of_old.capacity() * 4 + m_permute_tmp.capacity() * 8;
 }
 
 }  // namespace pollen

@@ -75,9 +75,7 @@ class DemSystem {
   std::vector<std::uint64_t> m_keys;
   std::vector<std::uint32_t> m_new_of_old;
   std::vector<std::uint8_t> m_removed;
-  Column<double> m_permute_tmp_d;
-  Column<float> m_permute_tmp_f;
-  Column<std::uint32_t> m_permute_tmp_u;
+  Column<double> m_permute_tmp;
   double m_moved_bound = 0.0;  // bound on any particle's displacement since the last build [m]
   bool m_force_rebuild = true;
   std::uint64_t m_steps = 0;

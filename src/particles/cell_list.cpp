@@ -57,7 +57,8 @@ void CellList::sort(const CellGrid& grid, std::vector<std::uint64_t>& keys) {
   });
   std::partial_sum(m_chunk_counts.begin(), m_chunk_counts.end(), m_chunk_counts.begin());
   const std::size_t cells = m_chunk_counts[chunks];
-  m_cell_key.resize(cells);
+  m_cells = cells;
+  m_cell_key.assign(cells + kSentinels, ~std::uint64_t{0});
   m_cell_begin.resize(cells + 1);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const auto& r) {
     for (std::size_t c = r.begin(); c != r.end(); ++c) {
@@ -81,17 +82,16 @@ std::size_t CellList::bytes() const {
 }
 
 namespace {
-// Start key of neighbour row r (dz = r / 3 - 1, dy = r % 3 - 1) of the cell with key k, in
-// signed arithmetic and without clamping in y and z. It never decreases as k grows (the x
-// clamp subtracts at most the 1 that the key step adds), which is what lets a cursor move
+// Start key of neighbour row r (dz = r / 3 - 1, dy = r % 3 - 1) of the cell with key k and
+// x-index ix, in signed arithmetic and without clamping in y and z. It never decreases as k grows
+// (the x clamp subtracts at most the 1 that the key step adds), which is what lets a cursor move
 // only forward; rows outside the grid are skipped by the caller.
-std::int64_t row_start(const CellGrid& g, std::uint64_t k, unsigned r) {
+std::int64_t row_start(const CellGrid& g, std::uint64_t k, std::uint64_t ix, unsigned r) {
   const auto nx = static_cast<std::int64_t>(g.dims[0]);
   const auto nxy = nx * static_cast<std::int64_t>(g.dims[1]);
   const int dz = static_cast<int>(r / 3) - 1;
   const int dy = static_cast<int>(r % 3) - 1;
-  const bool has_left = k % g.dims[0] > 0;
-  return static_cast<std::int64_t>(k) + dz * nxy + dy * nx - (has_left ? 1 : 0);
+  return static_cast<std::int64_t>(k) + dz * nxy + dy * nx - (ix > 0 ? 1 : 0);
 }
 }  // namespace
 
@@ -99,39 +99,48 @@ CellList::RowCursor::RowCursor(const CellList& cells, std::size_t first_cell) : 
   // One binary search per row at the chunk's first cell; afterwards the cursors only advance.
   if (first_cell >= cells.occupied_cells()) return;
   const std::uint64_t k = cells.m_cell_key[first_cell];
+  const std::uint64_t ix = k % cells.m_grid.dims[0];
   for (unsigned r = 0; r < 9; ++r) {
-    const std::int64_t s = row_start(cells.m_grid, k, r);
+    const std::int64_t s = row_start(cells.m_grid, k, ix, r);
     const std::uint64_t start = s > 0 ? static_cast<std::uint64_t>(s) : 0;
-    m_lo[r] = static_cast<std::size_t>(
-        std::lower_bound(cells.m_cell_key.begin(), cells.m_cell_key.end(), start) -
-        cells.m_cell_key.begin());
+    m_lo[r] =
+        static_cast<std::size_t>(std::lower_bound(cells.m_cell_key.begin(),
+                                                  cells.m_cell_key.begin() + cells.m_cells, start) -
+                                 cells.m_cell_key.begin());
   }
 }
 
 unsigned CellList::RowCursor::rows(std::size_t c, std::array<Range, 9>& out) {
   const auto& g = m_cells.m_grid;
-  const auto& keys = m_cells.m_cell_key;
-  const std::size_t cells = keys.size();
+  const std::uint64_t* keys = m_cells.m_cell_key.data();
   const std::uint64_t k = keys[c];
-  const std::uint64_t ix = k % g.dims[0];
-  const auto iy = static_cast<std::int64_t>((k / g.dims[0]) % g.dims[1]);
-  const auto iz = static_cast<std::int64_t>(k / (g.dims[0] * g.dims[1]));
+  // Two divisions per cell (64-bit division is slow: this loop used to do twelve).
+  const std::uint64_t q = k / g.dims[0];
+  const std::uint64_t ix = k - q * g.dims[0];
+  const std::uint64_t iz_u = q / g.dims[1];
+  const auto iy = static_cast<std::int64_t>(q - iz_u * g.dims[1]);
+  const auto iz = static_cast<std::int64_t>(iz_u);
   const std::uint64_t row_cells = (ix > 0 ? 2 : 1) + (ix + 1 < g.dims[0] ? 1 : 0);
+  const auto ny = static_cast<std::int64_t>(g.dims[1]), nz = static_cast<std::int64_t>(g.dims[2]);
   unsigned count = 0;
   for (unsigned r = 0; r < 9; ++r) {
-    const std::int64_t s = row_start(g, k, r);
+    const std::int64_t s = row_start(g, k, ix, r);
     const std::uint64_t start = s > 0 ? static_cast<std::uint64_t>(s) : 0;
+    // Between neighbouring cells a cursor mostly moves by 0 or 1: two branch-free steps, then a
+    // loop for the rare long moves (a new row). The sentinels stop every scan.
     std::size_t lo = m_lo[r];
-    while (lo < cells && keys[lo] < start) ++lo;
+    lo += keys[lo] < start;
+    lo += keys[lo] < start;
+    while (keys[lo] < start) ++lo;
     m_lo[r] = lo;
     const std::int64_t jy = iy + static_cast<int>(r % 3) - 1;
     const std::int64_t jz = iz + static_cast<int>(r / 3) - 1;
-    if (jy < 0 || jz < 0 || jy >= static_cast<std::int64_t>(g.dims[1]) ||
-        jz >= static_cast<std::int64_t>(g.dims[2]))
-      continue;
+    if (jy < 0 || jz < 0 || jy >= ny || jz >= nz) continue;
+    // A row holds at most 3 cells; keys ascend, so the count of keys <= last among the next
+    // three is the row's length (branch-free).
     const std::uint64_t last = start + row_cells - 1;
-    std::size_t hi = lo;
-    while (hi < cells && keys[hi] <= last) ++hi;
+    const std::size_t hi =
+        lo + (keys[lo] <= last) + (keys[lo + 1] <= last) + (keys[lo + 2] <= last);
     if (hi > lo) out[count++] = {m_cells.m_cell_begin[lo], m_cells.m_cell_begin[hi]};
   }
   return count;

@@ -44,6 +44,9 @@ struct CellGrid {
 
 class CellList {
  public:
+  /// Keys past the last occupied cell, so that row scans need no bounds checks.
+  static constexpr std::size_t kSentinels = 4;
+
   /// Sorts particle keys; `order[new] = old` gives the cell order of the particles. Keys equal
   /// to grid.cell_count() mark particles to drop: they come last and are not binned.
   void sort(const CellGrid& grid, std::vector<std::uint64_t>& keys);
@@ -51,7 +54,7 @@ class CellList {
   const std::vector<std::uint32_t>& order() const { return m_order; }
   std::size_t live_count() const { return m_live; }
   const CellGrid& grid() const { return m_grid; }
-  std::size_t occupied_cells() const { return m_cell_key.size(); }
+  std::size_t occupied_cells() const { return m_cells; }
   std::uint64_t cell_key(std::size_t c) const { return m_cell_key[c]; }
   std::uint32_t cell_begin(std::size_t c) const { return m_cell_begin[c]; }
   std::uint32_t cell_end(std::size_t c) const { return m_cell_begin[c + 1]; }
@@ -76,7 +79,8 @@ class CellList {
  private:
   CellGrid m_grid;
   std::vector<std::uint32_t> m_order;
-  std::vector<std::uint64_t> m_cell_key;
+  std::vector<std::uint64_t> m_cell_key;  // occupied cells, then kSentinels x UINT64_MAX
+  std::size_t m_cells = 0;
   std::vector<std::uint32_t> m_cell_begin;
   std::size_t m_live = 0;
   RadixSortScratch m_scratch;
