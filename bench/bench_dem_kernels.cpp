@@ -57,7 +57,7 @@ void BM_Contacts(benchmark::State& st) {
   auto& p = dem.particles();
   auto& nl = dem.neighbours();
   for (auto _ : st) {
-    contact_pass(p, nl, dem.config().box, dem.law(), dem.config().dt);
+    contact_pass(p, nl, dem.config().box, dem.law(), dem.config().dt, double(p.inv_mass[0]));
     benchmark::ClobberMemory();
   }
   label(st);

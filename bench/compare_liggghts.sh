@@ -23,9 +23,12 @@
 #   STEPS_BED, STEPS_SUSPENSION   steps per workload (default: STEPS)
 #   WORKLOADS         default "bed suspension"
 #   WARMUP            untimed LIGGGHTS steps before the timed run (default 10)
-#   SKIN              neighbour skin [m] for LIGGGHTS (default 1.75e-5 = pollen's)
+#   SKIN              neighbour skin [m] of both codes.  Default: pollen's own skin for
+#                     the workload (the "skin" of its JSON line, e.g. 0.1 d for the bed,
+#                     0.25 d for the suspension), which LIGGGHTS then uses too.  If set,
+#                     pollen gets --skin SKIN/d and LIGGGHTS SKIN.
 #   LIGGGHTS_BINSIZE_BED         LIGGGHTS bin size [m], 0 = LIGGGHTS default (default 0)
-#   LIGGGHTS_BINSIZE_SUSPENSION  default "auto" = 2*(d+SKIN); 0 = LIGGGHTS default
+#   LIGGGHTS_BINSIZE_SUSPENSION  default "auto" = 2*(d+skin); 0 = LIGGGHTS default
 #                     (the default bins, half the cutoff, cover the whole dilute box:
 #                      ~1.3 GB/rank and 5-10x slower at N=1e6; see bench/liggghts/README.md)
 #   LIGGGHTS_CONTACTS=0  skip LIGGGHTS's contact census after the timed run
@@ -52,7 +55,7 @@ THREADS="${THREADS:-2}"
 NP="${NP:-2}"
 LIGGGHTS_1RANK="${LIGGGHTS_1RANK:-0}"
 WARMUP="${WARMUP:-10}"
-SKIN="${SKIN:-1.75e-5}"
+SKIN="${SKIN:-}"
 LIGGGHTS_BINSIZE_BED="${LIGGGHTS_BINSIZE_BED:-0}"
 LIGGGHTS_BINSIZE_SUSPENSION="${LIGGGHTS_BINSIZE_SUSPENSION:-auto}"
 LIGGGHTS_CONTACTS="${LIGGGHTS_CONTACTS:-1}"
@@ -71,6 +74,8 @@ for s in "$STEPS_BED" "$STEPS_SUSPENSION"; do
 done
 if [[ "$POLLEN" != */* ]]; then
   POLLEN="$(command -v "$POLLEN" || true)"
+elif [[ "$POLLEN" != /* && ! -e "$POLLEN" && -e "$root/$POLLEN" ]]; then
+  POLLEN="$root/$POLLEN"          # relative to the repository root
 fi
 [[ -n "$POLLEN" && -x "$POLLEN" && ! -d "$POLLEN" ]] ||
   die "pollen binary not found or not executable: '$POLLEN_GIVEN' (build it first, or set POLLEN=/path/to/pollen)"
@@ -87,6 +92,9 @@ else
   say "warning: GNU /usr/bin/time not available: LIGGGHTS memory falls back to its own"
   say "         'Memory usage per processor' estimate (arrays only, smaller than RSS)"
 fi
+
+[[ -z "$SKIN" ]] || python3 -c "import sys; sys.exit(0 if float('$SKIN') >= 0 else 1)" 2>/dev/null ||
+  die "SKIN must be a length in metres (got '$SKIN')"
 
 mpi_flags=()
 if "$MPIRUN" --version 2>&1 | grep -qi "open mpi"; then
@@ -167,24 +175,27 @@ print(v if not isinstance(v, float) else repr(v))
 EOF
 }
 
-# run_liggghts DATA STEPS NRANKS BINSIZE LOG -> runs, leaves the log
+# run_liggghts DATA STEPS NRANKS BINSIZE SKIN LOG -> runs, leaves the log
+# (uses $d and $rho, the first particle's diameter and density, for the dashpots)
 run_liggghts() {
-  local data="$1" steps="$2" np="$3" binsize="$4" log="$5"
+  local data="$1" steps="$2" np="$3" binsize="$4" skin="$5" log="$6"
   local -a bounds
   read -r -a bounds < <(awk '/xlo xhi/{x=$1" "$2} /ylo yhi/{y=$1" "$2}
                             /zlo zhi/{print x, y, $1, $2; exit}' "$data")
   [[ ${#bounds[@]} == 6 ]] || die "cannot read the box bounds from $data"
   local -a cmd=("$LIGGGHTS" -echo none -in "$input" -log none
-    -var DATA "$data" -var STEPS "$steps" -var WARMUP "$WARMUP" -var SKIN "$SKIN"
-    -var BINSIZE "$binsize" -var CONTACTS "$LIGGGHTS_CONTACTS"
+    -var DATA "$data" -var STEPS "$steps" -var WARMUP "$WARMUP" -var SKIN "$skin"
+    -var BINSIZE "$binsize" -var CONTACTS "$LIGGGHTS_CONTACTS" -var DIAM "$d" -var DENS "$rho"
     -var XLO "${bounds[0]}" -var XHI "${bounds[1]}" -var YLO "${bounds[2]}"
     -var YHI "${bounds[3]}" -var ZLO "${bounds[4]}" -var ZHI "${bounds[5]}")
   # each rank under GNU time, writing its own file (no interleaved stderr lines)
   local tprefix="$log.rank"
   rm -f "$tprefix".*
+  # shellcheck disable=SC2016  # expanded by the per-rank sh, not here
   [[ -n "$TIME_BIN" ]] &&
     cmd=(sh -c 'p="$1"; shift; exec "$0" -o "$p.${OMPI_COMM_WORLD_RANK:-${PMI_RANK:-$$}}" -f "%M %U %S" "$@"' \
          "$TIME_BIN" "$tprefix" "${cmd[@]}")
+  { printf 'command:'; printf ' %q' "$MPIRUN" "${mpi_flags[@]}" -np "$np" "${cmd[@]}"; echo; } >"$log.cmd"
   check_idle "LIGGGHTS ($np ranks)"
   local j0 j1 t0 t1
   j0="$(busy_jiffies)"; t0="$(date +%s.%N)"
@@ -239,11 +250,14 @@ for W in $WORKLOADS; do
   [[ -s "$data" ]] || die "pollen did not write $data"
   natoms="$(awk '/ atoms$/{print $1; exit}' "$data")"
   [[ -n "$natoms" ]] || die "no atom count in $data"
+  read -r d rho < <(awk '/^Atoms/{a=1; next} a && NF>=7 {print $3, $4; exit}' "$data")
+  [[ -n "$d" && -n "$rho" ]] || die "no particle diameter/density in $data"
 
   say "[$W] pollen: $S steps, $THREADS threads ..."
   check_idle "pollen"
   pcmd=("$POLLEN" bench dem --workload "$W" --particles "$N" --steps "$S" --threads "$THREADS")
-  # shellcheck disable=SC2206
+  [[ -n "$SKIN" ]] && pcmd+=(--skin "$(python3 -c "print(repr($SKIN / $d))")")
+  # shellcheck disable=SC2206  # POLLEN_ARGS is split into words on purpose
   [[ -n "$POLLEN_ARGS" ]] && pcmd+=($POLLEN_ARGS)
   [[ -n "$TIME_BIN" ]] && pcmd=("$TIME_BIN" -o "$tmp/$W.pollen.time" -f "%M %U %S" "${pcmd[@]}")
   j0="$(busy_jiffies)"; t0="$(date +%s.%N)"
@@ -257,8 +271,12 @@ for W in $WORKLOADS; do
     p_oth="$(others_cores "$j0" "$j1" "$t0" "$t1" "$(python3 -c "print($pu + $ps)")")"
     warn_others "$p_oth" "pollen"
   fi
-  json_get "$tmp/$W.pollen.json" particles >/dev/null ||
-    die "no JSON line in pollen's output ($tmp/$W.pollen.json)"
+  if ! json_get "$tmp/$W.pollen.json" particles >/dev/null; then
+    # not on stdout: maybe on stderr
+    json_get "$tmp/$W.pollen.err" particles >/dev/null ||
+      die "no JSON line in pollen's output (KEEP_TMP=1 keeps $tmp/$W.pollen.json)"
+    cp "$tmp/$W.pollen.err" "$tmp/$W.pollen.json"
+  fi
   p_particles="$(json_get "$tmp/$W.pollen.json" particles)"
   p_steps="$(json_get "$tmp/$W.pollen.json" steps)"
   p_pss="$(json_get "$tmp/$W.pollen.json" particle_steps_per_second)"
@@ -266,6 +284,7 @@ for W in $WORKLOADS; do
   p_contacts="$(json_get "$tmp/$W.pollen.json" contacts)"
   p_hash="$(json_get "$tmp/$W.pollen.json" state_hash)"
   p_seconds="$(json_get "$tmp/$W.pollen.json" seconds)"
+  p_skin="$(json_get "$tmp/$W.pollen.json" skin)"
   [[ -n "$p_pss" ]] || die "pollen's JSON has no particle_steps_per_second"
   [[ "$p_particles" == "$natoms" ]] ||
     say "warning: pollen ran $p_particles particles but its data file has $natoms"
@@ -273,17 +292,26 @@ for W in $WORKLOADS; do
   say "[$W] pollen: ${p_seconds}s, $p_pss particle-steps/s, peak RSS $p_rss B" \
       "(GNU time: $p_time_rss B), contacts $p_contacts, hash $p_hash, other processes: $p_oth cores"
 
-  # (b) LIGGGHTS on the same particles
-  if [[ "$BIN" == auto ]]; then
-    d="$(awk '/^Atoms/{a=1; next} a && NF>=7 {print $3; exit}' "$data")"
-    BIN="$(python3 -c "print('%.6g' % (2.0*($d + $SKIN)))")"
+  # (b) LIGGGHTS on the same particles, with the same skin
+  if [[ -n "$SKIN" ]]; then
+    skin="$SKIN"
+    [[ -z "$p_skin" ]] || python3 -c "import sys; sys.exit(0 if abs($p_skin - $SKIN) <= 1e-6 * $SKIN else 1)" ||
+      say "warning: pollen reports skin $p_skin m, not SKIN=$SKIN"
+  elif [[ -n "$p_skin" ]]; then
+    skin="$p_skin"
+  else
+    skin=1.75e-5
+    say "warning: pollen's JSON has no skin; LIGGGHTS uses $skin m"
   fi
-  declare -A l_pss=() l_bpp=() l_loop=()
+  if [[ "$BIN" == auto ]]; then
+    BIN="$(python3 -c "print('%.6g' % (2.0*($d + $skin)))")"
+  fi
+  declare -A l_pss=() l_bpp=()
   ranks=("$NP"); [[ "$LIGGGHTS_1RANK" == 1 && "$NP" != 1 ]] && ranks+=(1)
   for np in "${ranks[@]}"; do
     log="$tmp/$W.liggghts.np$np.log"
-    say "[$W] LIGGGHTS: $S steps (+$WARMUP warm-up), $np rank(s), binsize ${BIN} ..."
-    run_liggghts "$data" "$S" "$np" "$BIN" "$log"
+    say "[$W] LIGGGHTS: $S steps (+$WARMUP warm-up), $np rank(s), skin $skin m, binsize ${BIN} ..."
+    run_liggghts "$data" "$S" "$np" "$BIN" "$skin" "$log"
     read -r loop lsteps latoms rss est npair nwall j0 j1 t0 t1 own < <(parse_liggghts "$log" "$np") ||
       die "no 'Loop time' line for the timed run in $log"
     if [[ "$own" != NA ]]; then
@@ -292,7 +320,7 @@ for W in $WORKLOADS; do
     [[ "$lsteps" == "$S" ]] || die "LIGGGHTS ran $lsteps steps, expected $S ($log)"
     [[ "$latoms" == "$natoms" ]] || die "LIGGGHTS has $latoms atoms, the data file $natoms ($log)"
     mem="$rss"; [[ "$mem" == NA ]] && mem="$est"
-    l_loop[$np]="$loop"
+    if [[ "$np" == "$NP" ]]; then l_npair="$npair"; l_nwall="$nwall"; l_rss="$rss"; l_est="$est"; fi
     l_pss[$np]="$(python3 -c "print(repr($latoms*$S/$loop))")"
     l_bpp[$np]="$(python3 -c "print('NA' if '$mem'=='NA' else repr($mem/$latoms))")"
     say "[$W] LIGGGHTS $np rank(s): loop ${loop}s, ${l_pss[$np]} particle-steps/s," \
@@ -303,11 +331,11 @@ for W in $WORKLOADS; do
   ratio="$(python3 -c "print(repr($p_pss/${l_pss[$NP]}))")"
   p_bpp="$(python3 -c "print('NA' if '$p_rss' in ('', 'None') else repr($p_rss/$p_particles))")"
   one_pss="${l_pss[1]:-NA}"; one_bpp="${l_bpp[1]:-NA}"
-  rows+=("$W $natoms $S $p_pss ${l_pss[$NP]} $ratio $p_bpp ${l_bpp[$NP]} $one_pss $one_bpp $p_contacts $npair $nwall")
+  rows+=("$W $natoms $S $p_pss ${l_pss[$NP]} $ratio $p_bpp ${l_bpp[$NP]} $one_pss $one_bpp ${p_contacts:-NA} $l_npair $l_nwall")
 
   if [[ -n "$RESULTS" ]]; then
     python3 - "$RESULTS" "$W" "$natoms" "$S" "$THREADS" "$NP" "$p_pss" "${l_pss[$NP]}" "$ratio" \
-      "$p_rss" "$rss" "$est" "$one_pss" "$one_bpp" "$p_contacts" "$npair" "$nwall" "$p_hash" <<'EOF'
+      "$p_rss" "$l_rss" "$l_est" "$one_pss" "$one_bpp" "$p_contacts" "$l_npair" "$l_nwall" "$p_hash" <<'EOF'
 import json, sys
 a = sys.argv[1:]
 def num(x):
@@ -328,18 +356,19 @@ EOF
 done
 
 # ---- table -------------------------------------------------------------------
-python3 - "$THREADS" "$NP" "$LIGGGHTS_1RANK" "${rows[@]}" <<'EOF'
+python3 - "$THREADS" "$NP" "$LIGGGHTS_1RANK" "$WARMUP" "${rows[@]}" <<'EOF'
 import sys
 threads, np, one = sys.argv[1], sys.argv[2], sys.argv[3] == "1" and sys.argv[2] != "1"
+warmup = sys.argv[4]
 def f(x, fmt):
     try: return fmt % float(x)
     except ValueError: return str(x)
 hdr = ["workload", "N", "steps", "pollen p-steps/s", "LIGGGHTS p-steps/s", "ratio",
        "pollen B/particle", "LIGGGHTS B/particle"]
 if one: hdr += ["LIGGGHTS 1-rank p-steps/s", "LIGGGHTS 1-rank B/particle"]
-hdr += ["contacts pollen", "LIGGGHTS pair+wall"]
+hdr += ["pollen pair contacts", "LIGGGHTS pair+wall contacts (+%s steps)" % warmup]
 rows = []
-for r in sys.argv[4:]:
+for r in sys.argv[5:]:
     w, n, s, pp, lp, ratio, pb, lb, op, ob, pc, npair, nwall = r.split()
     row = [w, n, s, f(pp, "%.4g"), f(lp, "%.4g"), f(ratio, "%.3g"), f(pb, "%.0f"), f(lb, "%.0f")]
     if one: row += [f(op, "%.4g"), f(ob, "%.0f")]
@@ -353,4 +382,6 @@ for row in rows:
     print("  ".join(str(x).rjust(k) for x, k in zip(row, w)))
 print("memory: pollen = its peak_rss_bytes / particles; LIGGGHTS = peak RSS of each rank"
       " (GNU time %M) summed over ranks / particles")
+print("contacts: pollen's after its S steps; LIGGGHTS's after WARMUP (%s) + S steps"
+      " (WARMUP=0 gives the same step)" % warmup)
 EOF

@@ -1,10 +1,10 @@
 find_package(GTest CONFIG REQUIRED)
 include(GoogleTest)
 
-# pollen_test(<name> LABEL <area> SOURCES <files...>): one GoogleTest executable per area
+# pollen_test(<name> LABEL <areas> SOURCES <files...>): one GoogleTest executable per area
 # file group; every test carries the CTest label of its area so `ctest -L dem` runs one area.
 function(pollen_test name)
-  cmake_parse_arguments(T "" "LABEL;TIMEOUT" "SOURCES" ${ARGN})
+  cmake_parse_arguments(T "" "TIMEOUT" "LABEL;SOURCES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE pollen_core fmt::fmt GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
@@ -14,7 +14,7 @@ function(pollen_test name)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 600)
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABEL}" TIMEOUT ${T_TIMEOUT} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 pollen_test(test_dem_unit LABEL dem SOURCES
@@ -25,6 +25,8 @@ pollen_test(test_dem_unit LABEL dem SOURCES
 pollen_test(test_dem_verification LABEL dem SOURCES
   verification/test_normal_impact.cpp
   verification/test_chung_ooi.cpp
-  verification/test_energy_and_settling.cpp
   verification/test_thread_determinism.cpp)
+# Long runs (1e9 particle-steps and a settling bed) in their own executable; the sanitizer
+# test presets leave their suites (EnergyConservation, Settling) out by name.
+pollen_test(test_dem_long LABEL dem SOURCES verification/test_energy_and_settling.cpp)
 pollen_test(test_case_file LABEL io SOURCES unit/test_case_file.cpp)

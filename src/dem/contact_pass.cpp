@@ -28,11 +28,14 @@ struct PairBatch {
 };
 
 // Evaluates pairs k .. k + width(T) of the batch and stores their force and torque on i.
-template <class T>
+// kUniformMass: every particle has the inverse mass `uniform_inv_mass`, so sqrt(m_eff) of a pair
+// is one constant (the same bits the general path computes) and two gathers, a sqrt and a
+// division per pair are saved.
+template <class T, bool kUniformMass>
 [[gnu::always_inline]] inline void pair_contacts(const ParticleStore& p, NeighbourList& nl,
                                                  PairBatch& b, std::size_t k,
                                                  const LinearSpringDashpot::Coefficients& law,
-                                                 double dt) {
+                                                 double dt, double uniform_inv_mass) {
   const std::uint32_t* i = b.i.data() + k;
   const std::uint32_t* j = b.j.data() + k;
   const std::uint32_t* slot = b.slot.data() + k;
@@ -58,8 +61,12 @@ template <class T>
                    gather<T>(p.vz.data(), i) - gather<T>(p.vz.data(), j)};
   const Vec3<T> v_rel = dv - cross(w_sum, n);
   // m_eff = 1 / (1/m_i + 1/m_j), so sqrt(m_eff) = 1 / sqrt(1/m_i + 1/m_j).
-  const T sqrt_m_eff =
-      T(1.0) / simd::sqrt(gather<T>(p.inv_mass.data(), i) + gather<T>(p.inv_mass.data(), j));
+  T sqrt_m_eff;
+  if constexpr (kUniformMass) {
+    sqrt_m_eff = T(1.0 / std::sqrt(uniform_inv_mass + uniform_inv_mass));
+  } else {
+    sqrt_m_eff = T(1.0) / simd::sqrt(gather<T>(p.inv_mass.data(), i) + gather<T>(p.inv_mass.data(), j));
+  }
 
   Vec3<T> xi{gather<T>(nl.xi_x.data(), slot), gather<T>(nl.xi_y.data(), slot),
              gather<T>(nl.xi_z.data(), slot)};
@@ -130,13 +137,15 @@ constexpr std::size_t kBatchTarget = 512;
 }
 
 // Phase 2: the contact law on every collected pair, a vector of pairs at a time.
+template <bool kUniformMass>
 [[gnu::noinline]] void evaluate_pairs(const ParticleStore& p, NeighbourList& nl, PairBatch& b,
                                       std::size_t count,
-                                      const LinearSpringDashpot::Coefficients& law, double dt) {
+                                      const LinearSpringDashpot::Coefficients& law, double dt,
+                                      double uniform_inv_mass) {
   std::size_t k = 0;
   for (; k + simd::kWidth <= count; k += simd::kWidth)
-    pair_contacts<simd::Batch>(p, nl, b, k, law, dt);
-  for (; k < count; ++k) pair_contacts<double>(p, nl, b, k, law, dt);
+    pair_contacts<simd::Batch, kUniformMass>(p, nl, b, k, law, dt, uniform_inv_mass);
+  for (; k < count; ++k) pair_contacts<double, kUniformMass>(p, nl, b, k, law, dt, uniform_inv_mass);
 }
 
 // Phase 3: each particle of [first, last) sums its pairs in list order, then its walls.
@@ -179,14 +188,19 @@ constexpr std::size_t kBatchTarget = 512;
 }  // namespace
 
 void contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
-                  const LinearSpringDashpot::Coefficients& law, double dt) {
+                  const LinearSpringDashpot::Coefficients& law, double dt,
+                  double uniform_inv_mass) {
   const auto n = static_cast<std::uint32_t>(p.size());
   tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, n, 1024), [&](const auto& range) {
     PairBatch b;
     for (std::uint32_t first = range.begin(); first < range.end();) {
       std::size_t count = 0;
       const std::uint32_t last = find_touching(p, nl, b, first, range.end(), count);
-      evaluate_pairs(p, nl, b, count, law, dt);
+      if (uniform_inv_mass > 0.0) {
+        evaluate_pairs<true>(p, nl, b, count, law, dt, uniform_inv_mass);
+      } else {
+        evaluate_pairs<false>(p, nl, b, count, law, dt, 0.0);
+      }
       sum_forces(p, nl, b, count, first, last, walls, law, dt);
       first = last;
     }

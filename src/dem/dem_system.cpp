@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
+#include <utility>
 #include <stdexcept>
 
 #include "src/dem/contact_pass.hpp"
@@ -35,7 +37,7 @@ void DemSystem::prepare_neighbours() {
 }
 
 void DemSystem::compute_forces() {
-  contact_pass(m_p, m_list, m_config.box, m_law, m_config.dt);
+  contact_pass(m_p, m_list, m_config.box, m_law, m_config.dt, m_uniform_inv_mass);
 }
 
 void DemSystem::integrate() {
@@ -53,6 +55,19 @@ void DemSystem::rebuild() {
         return m;
       },
       [](double a, double b) { return std::max(a, b); });
+  // Equal masses everywhere let the contact pass use one reduced mass (same results, faster).
+  const auto [inv_m_min, inv_m_max] = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, n_old, 1 << 14),
+      std::pair<float, float>{std::numeric_limits<float>::max(), 0.0f},
+      [&](const auto& r, std::pair<float, float> m) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i) {
+          m.first = std::min(m.first, m_p.inv_mass[i]);
+          m.second = std::max(m.second, m_p.inv_mass[i]);
+        }
+        return m;
+      },
+      [](auto a, auto b) { return std::pair<float, float>{std::min(a.first, b.first), std::max(a.second, b.second)}; });
+  m_uniform_inv_mass = (n_old > 0 && inv_m_min == inv_m_max) ? double(inv_m_min) : 0.0;
   const CellGrid grid =
       CellGrid::over_box(m_config.box, std::max(2.0 * r_max + m_config.skin, 1e-12));
   const bool removing = m_removed.size() == n_old;
