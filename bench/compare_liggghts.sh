@@ -27,6 +27,8 @@
 #                     the workload (the "skin" of its JSON line, e.g. 0.1 d for the bed,
 #                     0.25 d for the suspension), which LIGGGHTS then uses too.  If set,
 #                     pollen gets --skin SKIN/d and LIGGGHTS SKIN.
+#   LIGGGHTS_SKIN     LIGGGHTS's skin [m] alone (default: as above), to run each code at
+#                     its own best setting
 #   LIGGGHTS_BINSIZE_BED         LIGGGHTS bin size [m], 0 = LIGGGHTS default (default 0)
 #   LIGGGHTS_BINSIZE_SUSPENSION  default "auto" = 2*(d+skin); 0 = LIGGGHTS default
 #                     (the default bins, half the cutoff, cover the whole dilute box:
@@ -293,7 +295,9 @@ for W in $WORKLOADS; do
       "(GNU time: $p_time_rss B), contacts $p_contacts, hash $p_hash, other processes: $p_oth cores"
 
   # (b) LIGGGHTS on the same particles, with the same skin
-  if [[ -n "$SKIN" ]]; then
+  if [[ -n "${LIGGGHTS_SKIN:-}" ]]; then
+    skin="$LIGGGHTS_SKIN"   # each code at its own best skin
+  elif [[ -n "$SKIN" ]]; then
     skin="$SKIN"
     [[ -z "$p_skin" ]] || python3 -c "import sys; sys.exit(0 if abs($p_skin - $SKIN) <= 1e-6 * $SKIN else 1)" ||
       say "warning: pollen reports skin $p_skin m, not SKIN=$SKIN"
