@@ -65,7 +65,8 @@ template <class T, bool kUniformMass>
   if constexpr (kUniformMass) {
     sqrt_m_eff = T(1.0 / std::sqrt(uniform_inv_mass + uniform_inv_mass));
   } else {
-    sqrt_m_eff = T(1.0) / simd::sqrt(gather<T>(p.inv_mass.data(), i) + gather<T>(p.inv_mass.data(), j));
+    sqrt_m_eff =
+        T(1.0) / simd::sqrt(gather<T>(p.inv_mass.data(), i) + gather<T>(p.inv_mass.data(), j));
   }
 
   Vec3<T> xi{gather<T>(nl.xi_x.data(), slot), gather<T>(nl.xi_y.data(), slot),
@@ -145,7 +146,8 @@ template <bool kUniformMass>
   std::size_t k = 0;
   for (; k + simd::kWidth <= count; k += simd::kWidth)
     pair_contacts<simd::Batch, kUniformMass>(p, nl, b, k, law, dt, uniform_inv_mass);
-  for (; k < count; ++k) pair_contacts<double, kUniformMass>(p, nl, b, k, law, dt, uniform_inv_mass);
+  for (; k < count; ++k)
+    pair_contacts<double, kUniformMass>(p, nl, b, k, law, dt, uniform_inv_mass);
 }
 
 // Phase 3: each particle of [first, last) sums its pairs in list order, then its walls.

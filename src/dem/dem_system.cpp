@@ -8,8 +8,8 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <utility>
 #include <stdexcept>
+#include <utility>
 
 #include "src/dem/contact_pass.hpp"
 #include "src/dem/integrate_pass.hpp"
@@ -66,7 +66,9 @@ void DemSystem::rebuild() {
         }
         return m;
       },
-      [](auto a, auto b) { return std::pair<float, float>{std::min(a.first, b.first), std::max(a.second, b.second)}; });
+      [](auto a, auto b) {
+        return std::pair<float, float>{std::min(a.first, b.first), std::max(a.second, b.second)};
+      });
   m_uniform_inv_mass = (n_old > 0 && inv_m_min == inv_m_max) ? double(inv_m_min) : 0.0;
   const CellGrid grid =
       CellGrid::over_box(m_config.box, std::max(2.0 * r_max + m_config.skin, 1e-12));

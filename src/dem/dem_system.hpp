@@ -77,7 +77,7 @@ class DemSystem {
   std::vector<std::uint8_t> m_removed;
   Column<double> m_permute_tmp;
   double m_uniform_inv_mass = 0.0;  // > 0: every particle has this 1/m [1/kg]
-  double m_moved_bound = 0.0;  // bound on any particle's displacement since the last build [m]
+  double m_moved_bound = 0.0;       // bound on any particle's displacement since the last build [m]
   bool m_force_rebuild = true;
   std::uint64_t m_steps = 0;
   std::uint64_t m_rebuilds = 0;
