@@ -102,6 +102,33 @@ void BM_SortAndRebuild(benchmark::State& st) {
   set_rate(st, double(dem.particles().size()), 16 + 4 * 24 + 2 * 88 + 16);
 }
 
+// Sort alone: cell keys of the particles and the stable radix sort giving the cell order
+// (keys 8 B written, then per 8-bit pass 12 B read and 12 B written, 5 passes here).
+void BM_Sort(benchmark::State& st) {
+  DemSystem dem = make_system(kind_of(st), st.range(0), 0);
+  const auto& p = dem.particles();
+  const double cell = 2.0 * double(p.radius[0]) + dem.config().skin;
+  const CellGrid grid = CellGrid::over_box(dem.config().box, cell);
+  CellList cells;
+  std::vector<std::uint64_t> keys(p.size());
+  auto compute_keys = [&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, p.size(), 1 << 14), [&](const auto& r) {
+      for (std::size_t i = r.begin(); i != r.end(); ++i) keys[i] = grid.key_of(p.x[i], p.y[i], p.z[i]);
+    });
+  };
+  compute_keys();
+  cells.sort(grid, keys);  // first touch outside the timing
+  for (auto _ : st) {
+    compute_keys();
+    cells.sort(grid, keys);
+    benchmark::ClobberMemory();
+  }
+  label(st);
+  const double passes = std::ceil(grid.key_bits() / 8.0);
+  st.counters["radix_passes"] = passes;
+  set_rate(st, double(p.size()), 8 + passes * 24);
+}
+
 void BM_NeighbourBuild(benchmark::State& st) {
   DemSystem dem = make_system(kind_of(st), st.range(0), 0);
   CellList cells;
@@ -135,6 +162,7 @@ BENCHMARK(BM_CopyRoof)->Arg(1 << 20)->Arg(1 << 24)->UseRealTime()->Unit(benchmar
 BENCHMARK(BM_Integrate)->Apply(WorkloadArgs);
 BENCHMARK(BM_Contacts)->Apply(WorkloadArgs);
 BENCHMARK(BM_Walls)->Arg(100000)->Arg(1000000)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Sort)->Apply(WorkloadArgs);
 BENCHMARK(BM_SortAndRebuild)->Apply(WorkloadArgs);
 BENCHMARK(BM_NeighbourBuild)->Apply(WorkloadArgs);
 

@@ -1,11 +1,11 @@
 #include "src/dem/contact_pass.hpp"
 
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <vector>
 
 #include "kernels/simd/lanes.hpp"
+#include "src/util/parallel.hpp"
 
 namespace pollen {
 namespace {
@@ -193,7 +193,7 @@ void contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
                   const LinearSpringDashpot::Coefficients& law, double dt,
                   double uniform_inv_mass) {
   const auto n = static_cast<std::uint32_t>(p.size());
-  tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, n, 1024), [&](const auto& range) {
+  parallel_for(tbb::blocked_range<std::uint32_t>(0, n, 1024), [&](const auto& range) {
     PairBatch b;
     for (std::uint32_t first = range.begin(); first < range.end();) {
       std::size_t count = 0;

@@ -1,8 +1,6 @@
 #include "src/dem/dem_system.hpp"
 
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <cmath>
@@ -13,6 +11,7 @@
 
 #include "src/dem/contact_pass.hpp"
 #include "src/dem/integrate_pass.hpp"
+#include "src/util/parallel.hpp"
 
 namespace pollen {
 
@@ -48,7 +47,7 @@ void DemSystem::integrate() {
 
 void DemSystem::rebuild() {
   const std::size_t n_old = m_p.size();
-  const double r_max = tbb::parallel_reduce(
+  const double r_max = parallel_reduce(
       tbb::blocked_range<std::size_t>(0, n_old, 1 << 14), 0.0,
       [&](const auto& r, double m) {
         for (std::size_t i = r.begin(); i != r.end(); ++i) m = std::max(m, double(m_p.radius[i]));
@@ -56,7 +55,7 @@ void DemSystem::rebuild() {
       },
       [](double a, double b) { return std::max(a, b); });
   // Equal masses everywhere let the contact pass use one reduced mass (same results, faster).
-  const auto [inv_m_min, inv_m_max] = tbb::parallel_reduce(
+  const auto [inv_m_min, inv_m_max] = parallel_reduce(
       tbb::blocked_range<std::size_t>(0, n_old, 1 << 14),
       std::pair<float, float>{std::numeric_limits<float>::max(), 0.0f},
       [&](const auto& r, std::pair<float, float> m) {
@@ -75,7 +74,7 @@ void DemSystem::rebuild() {
   const bool removing = m_removed.size() == n_old;
 
   m_keys.resize(n_old);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n_old, 1 << 14), [&](const auto& r) {
+  parallel_for(tbb::blocked_range<std::size_t>(0, n_old, 1 << 14), [&](const auto& r) {
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
       m_keys[i] =
           removing && m_removed[i] ? grid.cell_count() : grid.key_of(m_p.x[i], m_p.y[i], m_p.z[i]);
@@ -96,14 +95,14 @@ void DemSystem::rebuild() {
     using V = typename std::decay_t<decltype(column)>::value_type;
     if constexpr (std::is_same_v<V, double>) {
       m_permute_tmp.resize(n);
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1 << 14), [&](const auto& r) {
+      parallel_for(tbb::blocked_range<std::size_t>(0, n, 1 << 14), [&](const auto& r) {
         for (std::size_t i = r.begin(); i != r.end(); ++i) m_permute_tmp[i] = column[order[i]];
       });
       column.swap(m_permute_tmp);
     } else {
       static_assert(sizeof(V) <= sizeof(double));
       auto* raw = reinterpret_cast<unsigned char*>(m_permute_tmp.data());
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1 << 14), [&](const auto& r) {
+      parallel_for(tbb::blocked_range<std::size_t>(0, n, 1 << 14), [&](const auto& r) {
         for (std::size_t i = r.begin(); i != r.end(); ++i)
           std::memcpy(raw + i * sizeof(V), &column[order[i]], sizeof(V));
       });

@@ -1,13 +1,13 @@
 #include "src/dem/integrate_pass.hpp"
 
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include "kernels/integrate/leapfrog.hpp"
 #include "kernels/simd/lanes.hpp"
+#include "src/util/parallel.hpp"
 
 namespace pollen {
 
@@ -15,7 +15,7 @@ double integrate_pass(ParticleStore& p, const Vec3<double>& g, double dt) {
   constexpr std::size_t W = simd::kWidth;
   const std::size_t n = p.size();
   const std::size_t blocks = (n + W - 1) / W;  // split on batch boundaries only
-  const double max_speed2 = tbb::parallel_reduce(
+  const double max_speed2 = parallel_reduce(
       tbb::blocked_range<std::size_t>(0, blocks, 512), 0.0,
       [&](const auto& r, double acc) {
         simd::for_each_lane(r.begin() * W, std::min(r.end() * W, n), [&](auto lane) {

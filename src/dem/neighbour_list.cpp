@@ -1,9 +1,10 @@
 #include "src/dem/neighbour_list.hpp"
 
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
+
+#include "src/util/parallel.hpp"
 
 namespace pollen {
 
@@ -53,7 +54,7 @@ void build_neighbour_list(const ParticleStore& p, const CellList& cells, const B
   out.offsets.assign(std::size_t{n} + 1, 0);
 
   // Pass 1: partners per chunk of cells (each chunk's particles are contiguous).
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const auto& r) {
+  parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const auto& r) {
     std::array<CellList::RowCursor::Range, 9> rows;
     for (std::size_t ch = r.begin(); ch != r.end(); ++ch) {
       auto& partners = scratch.chunk_partners[ch];
@@ -79,7 +80,7 @@ void build_neighbour_list(const ParticleStore& p, const CellList& cells, const B
 
   // Pass 2: copy partners into place and carry the history over from the old list.
   const auto n_old = static_cast<std::uint32_t>(old.particles());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const auto& r) {
+  parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const auto& r) {
     for (std::size_t ch = r.begin(); ch != r.end(); ++ch) {
       const auto& partners = scratch.chunk_partners[ch];
       if (partners.empty()) continue;
@@ -87,7 +88,7 @@ void build_neighbour_list(const ParticleStore& p, const CellList& cells, const B
       std::copy(partners.begin(), partners.end(), out.partner.begin() + out.offsets[first]);
     }
   });
-  tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, n, 4096), [&](const auto& r) {
+  parallel_for(tbb::blocked_range<std::uint32_t>(0, n, 4096), [&](const auto& r) {
     for (std::uint32_t i = r.begin(); i != r.end(); ++i) {
       const std::uint32_t s_begin = out.offsets[i], s_end = out.offsets[i + 1];
       for (std::uint32_t s = s_begin; s < s_end; ++s) {

@@ -1,13 +1,14 @@
 #include "src/particles/cell_list.hpp"
 
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <bit>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
+
+#include "src/util/parallel.hpp"
 
 namespace pollen {
 
@@ -47,7 +48,7 @@ void CellList::sort(const CellGrid& grid, std::vector<std::uint64_t>& keys) {
   const std::size_t chunks = (m_live + kChunk - 1) / kChunk;
   m_chunk_counts.assign(chunks + 1, 0);
   auto starts_cell = [&](std::size_t i) { return i == 0 || keys[i] != keys[i - 1]; };
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const auto& r) {
+  parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const auto& r) {
     for (std::size_t c = r.begin(); c != r.end(); ++c) {
       std::uint32_t count = 0;
       const std::size_t e = std::min(m_live, (c + 1) * kChunk);
@@ -60,7 +61,7 @@ void CellList::sort(const CellGrid& grid, std::vector<std::uint64_t>& keys) {
   m_cells = cells;
   m_cell_key.assign(cells + kSentinels, ~std::uint64_t{0});
   m_cell_begin.resize(cells + 1);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const auto& r) {
+  parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const auto& r) {
     for (std::size_t c = r.begin(); c != r.end(); ++c) {
       std::size_t out = m_chunk_counts[c];
       const std::size_t e = std::min(m_live, (c + 1) * kChunk);

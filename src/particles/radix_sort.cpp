@@ -1,9 +1,10 @@
 #include "src/particles/radix_sort.hpp"
 
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
+
+#include "src/util/parallel.hpp"
 
 namespace pollen {
 namespace {
@@ -28,7 +29,7 @@ void radix_sort(std::vector<std::uint64_t>& keys, std::vector<std::uint32_t>& va
   for (unsigned pass = 0; pass < passes; ++pass) {
     const unsigned shift = pass * kDigitBits;
     auto digit = [shift](std::uint64_t k) { return (k >> shift) & (kBuckets - 1); };
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const auto& r) {
+    parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const auto& r) {
       for (std::size_t c = r.begin(); c != r.end(); ++c) {
         std::uint32_t* h = &s.histograms[c * kBuckets];
         std::fill(h, h + kBuckets, 0u);
@@ -45,7 +46,7 @@ void radix_sort(std::vector<std::uint64_t>& keys, std::vector<std::uint32_t>& va
         running += count;
       }
     }
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const auto& r) {
+    parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const auto& r) {
       for (std::size_t c = r.begin(); c != r.end(); ++c) {
         std::uint32_t* h = &s.histograms[c * kBuckets];
         const std::size_t e = std::min(n, (c + 1) * kChunk);
