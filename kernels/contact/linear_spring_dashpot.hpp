@@ -97,7 +97,7 @@ struct LinearSpringDashpot {
     const T scale =
         simd::select(slips, f_t_max / simd::sqrt(simd::select(slips, f_t_len2, T(1.0))), T(1.0));
     f_t = scale * f_t;
-    const T inv_k_t = T(1.0 / c.k_t);
+    const T inv_k_t = T(c.k_t > 0.0 ? 1.0 / c.k_t : 0.0);  // k_t = 0: no spring, nothing to store
     const Vec3<T> xi_slip = -(inv_k_t * (f_t + eta_t * v_t));
     xi.x = simd::select(in_contact, simd::select(slips, xi_slip.x, xi_t.x), zero);
     xi.y = simd::select(in_contact, simd::select(slips, xi_slip.y, xi_t.y), zero);

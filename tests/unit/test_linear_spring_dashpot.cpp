@@ -51,6 +51,18 @@ TEST(LinearSpringDashpot, SliderCapsTangentialForceAtMuTimesNormal) {
   EXPECT_NEAR(r.torque.y, -35e-6 * r.force.x, 1e-25);
 }
 
+// Without a tangential spring (k_t = 0) friction is the dashpot alone, capped by the slider;
+// the stored stretch stays finite (zero).
+TEST(LinearSpringDashpot, ZeroTangentialStiffnessKeepsHistoryFinite) {
+  const auto c = Law::prepare({.k_n = 4.0, .k_t = 0.0, .restitution = 0.5, .friction = 0.3});
+  Vec3<double> xi{0, 0, 0};
+  const auto r = Law::evaluate(c, true, Vec3<double>{0, 0, 1}, 1e-7, 1e-5, 35e-6,
+                               Vec3<double>{1.0, 0, 0}, xi, 1e-6);
+  EXPECT_EQ(xi.x, 0.0);
+  EXPECT_TRUE(std::isfinite(r.force.x));
+  EXPECT_LE(std::abs(r.force.x), 0.3 * r.force.z * (1 + 1e-12));
+}
+
 TEST(LinearSpringDashpot, NoContactResetsHistoryAndGivesNoForce) {
   const auto c = Law::prepare({});
   Vec3<double> xi{1e-9, 2e-9, 0};
