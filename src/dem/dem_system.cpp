@@ -7,6 +7,7 @@
 #include <cstring>
 #include <limits>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "src/dem/contact_pass.hpp"
@@ -41,8 +42,24 @@ void DemSystem::compute_forces() {
 
 void DemSystem::integrate() {
   const double v_max = integrate_pass(m_p, body_acceleration(), m_config.dt);
+  if (!std::isfinite(v_max)) throw_non_finite();
   m_moved_bound += v_max * m_config.dt;
   ++m_steps;
+}
+
+void DemSystem::throw_non_finite() const {
+  for (std::size_t i = 0; i < m_p.size(); ++i) {
+    for (double v : {m_p.x[i], m_p.y[i], m_p.z[i], m_p.vx[i], m_p.vy[i], m_p.vz[i]}) {
+      if (!std::isfinite(v)) {
+        throw std::runtime_error(
+            "dem step " + std::to_string(m_steps) + " (t = " + std::to_string(time()) +
+            " s): particle id " + std::to_string(m_p.id[i]) +
+            " has a non-finite position or velocity; the time step is probably too large for "
+            "the contact stiffness, or the input holds NaN");
+      }
+    }
+  }
+  throw std::runtime_error("dem step " + std::to_string(m_steps) + ": a velocity overflowed");
 }
 
 void DemSystem::rebuild() {

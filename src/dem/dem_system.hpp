@@ -66,6 +66,8 @@ class DemSystem {
   std::size_t bytes() const;
 
  private:
+  [[noreturn]] void throw_non_finite() const;
+
   DemConfig m_config;
   LinearSpringDashpot::Coefficients m_law;
   ParticleStore m_p;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "kernels/integrate/leapfrog.hpp"
 #include "kernels/simd/lanes.hpp"
@@ -39,7 +40,11 @@ double integrate_pass(ParticleStore& p, const Vec3<double>& g, double dt) {
           lane.store(p.wz.data(),
                      kick(lane.load(p.wz.data()), lane.load(p.tz.data()), inv_i, zero, dt));
           const T speed2 = vx * vx + vy * vy + vz * vz;
-          acc = std::max(acc, simd::lane_max(speed2));
+          // A non-finite speed must not vanish in the max (NaN compares false): count it as
+          // infinite, which the caller reports.
+          const T finite_or_inf = simd::select(speed2 <= T(std::numeric_limits<double>::max()),
+                                               speed2, T(std::numeric_limits<double>::infinity()));
+          acc = std::max(acc, simd::lane_max(finite_or_inf));
         });
         return acc;
       },

@@ -7,7 +7,7 @@ namespace pollen {
 /// Leapfrog kick and drift of every particle (kernels/integrate/leapfrog.hpp) under the
 /// stored contact force and torque plus the uniform body acceleration (gravity minus the
 /// frame acceleration). Returns the largest speed after the kick [m/s], which bounds how far
-/// any particle moved this step.
+/// any particle moved this step; +infinity if some velocity is not finite.
 double integrate_pass(ParticleStore& p, const Vec3<double>& body_accel, double dt);
 
 }  // namespace pollen

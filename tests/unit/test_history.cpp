@@ -59,5 +59,25 @@ TEST(ContactHistory, SurvivesResortAndRemovalAndEndsWithContact) {
   EXPECT_TRUE(std::isnan(after) || after == 0.0);
 }
 
+// A blown-up state (here a NaN velocity, as an unstable time step produces) stops the run with
+// an error naming the step and the particle, instead of being silently ignored by the skin
+// bound (a NaN never compares greater in a max).
+TEST(StepChecks, NonFiniteVelocityStopsWithTheParticleId) {
+  ParticleStore p;
+  add_sphere(p, {.x = 1e-3, .y = 1e-3, .z = 1e-3, .radius = 35e-6, .density = 1000});
+  add_sphere(p, {.x = 1.5e-3, .y = 1e-3, .z = 1e-3, .radius = 35e-6, .density = 1000});
+  DemSystem dem(free_space_config({}, 1e-7, 2e-3), std::move(p));
+  dem.step();
+  auto& q = dem.particles();
+  q.vy[index_of(q, 1)] = std::nan("");
+  try {
+    dem.step();
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("particle id 1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("dem step 1"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace pollen::test
