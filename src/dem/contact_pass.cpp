@@ -164,7 +164,10 @@ template <bool kUniformMass>
       t += Vec3<double>{b.tx[k], b.ty[k], b.tz[k]};
     }
     const std::uint32_t s_begin = nl.offsets[i], s_end = nl.offsets[i + 1];
-    if (s_end > s_begin && nl.partner[s_end - 1] >= n) {
+    // No partner in the list: the force stays the zero that the list build wrote (lists do
+    // not change between builds), which saves the dilute majority a 48-byte store.
+    if (s_end == s_begin) continue;
+    if (nl.partner[s_end - 1] >= n) {
       std::uint32_t s = s_end;
       while (s > s_begin && nl.partner[s - 1] >= n) --s;
       const Own own{{p.x[i], p.y[i], p.z[i]},

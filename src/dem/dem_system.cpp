@@ -127,7 +127,14 @@ void DemSystem::rebuild() {
       column.resize(n);
     }
   });
-  for (auto* c : {&m_p.fx, &m_p.fy, &m_p.fz, &m_p.tx, &m_p.ty, &m_p.tz}) c->resize(n);
+  // Forces are not permuted but zeroed: the contact pass writes only particles with partners
+  // (see contact_pass.hpp), so a particle without any keeps this zero until the next build.
+  for (auto* c : {&m_p.fx, &m_p.fy, &m_p.fz, &m_p.tx, &m_p.ty, &m_p.tz}) {
+    c->resize(n);
+    parallel_for(tbb::blocked_range<std::size_t>(0, n, 1 << 14), [&](const auto& r) {
+      std::fill(c->begin() + r.begin(), c->begin() + r.end(), 0.0);
+    });
+  }
 
   std::swap(m_old_list, m_list);
   build_neighbour_list(m_p, m_cells, m_config.box, m_config.skin, m_old_list, order, m_new_of_old,
