@@ -62,10 +62,16 @@ void BM_Contacts(benchmark::State& st) {
   }
   label(st);
   const double slots_per_particle = double(nl.slots()) / double(p.size());
+  std::size_t with_partners = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) with_partners += nl.offsets[i + 1] > nl.offsets[i];
+  const double share = double(with_partners) / double(p.size());
   st.counters["slots/particle"] = slots_per_particle;
   st.counters["contacts/particle"] = double(dem.pair_contacts()) * 2.0 / double(p.size());
+  // Particles without partners only read their offsets (4 B).
+  st.counters["with_partners"] = share;
   set_rate(st, double(p.size()),
-           kContactBytesPerParticle + slots_per_particle * kContactBytesPerSlot);
+           share * kContactBytesPerParticle + (1 - share) * 4 +
+               slots_per_particle * kContactBytesPerSlot);
 }
 
 // Walls alone: particles spaced on a square lattice resting on the floor, no pair in reach.
@@ -113,7 +119,8 @@ void BM_Sort(benchmark::State& st) {
   std::vector<std::uint64_t> keys(p.size());
   auto compute_keys = [&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, p.size(), 1 << 14), [&](const auto& r) {
-      for (std::size_t i = r.begin(); i != r.end(); ++i) keys[i] = grid.key_of(p.x[i], p.y[i], p.z[i]);
+      for (std::size_t i = r.begin(); i != r.end(); ++i)
+        keys[i] = grid.key_of(p.x[i], p.y[i], p.z[i]);
     });
   };
   compute_keys();
