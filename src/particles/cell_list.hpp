@@ -28,8 +28,8 @@ struct CellGrid {
   std::uint64_t coord(unsigned axis, double p) const {
     const double c = (p - origin[axis]) * inv_h;
     if (!(c > 0.0)) return 0;  // also catches NaN
-    const auto k = static_cast<std::uint64_t>(c);
-    return k < dims[axis] ? k : dims[axis] - 1;
+    if (c >= static_cast<double>(dims[axis])) return dims[axis] - 1;  // clamp before converting
+    return static_cast<std::uint64_t>(c);
   }
   std::uint64_t key(std::uint64_t ix, std::uint64_t iy, std::uint64_t iz) const {
     return (iz * dims[1] + iy) * dims[0] + ix;
