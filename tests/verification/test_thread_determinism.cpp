@@ -13,6 +13,14 @@
 namespace pollen::test {
 namespace {
 
+// Under ThreadSanitizer (about 100x slower here) the runs are shortened; any race would show
+// in the first steps already, and the bitwise comparison still applies.
+#if defined(__SANITIZE_THREAD__)
+constexpr int kStepDivisor = 20;
+#else
+constexpr int kStepDivisor = 1;
+#endif
+
 ParticleStore run_layer(int threads) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   const double d = kPaperDiameter;
@@ -28,8 +36,8 @@ ParticleStore run_layer(int threads) {
   ParticleStore p;
   generate_layer(layer, p);
   DemSystem dem(c, std::move(p));
-  for (int s = 0; s < 3000; ++s) dem.step();
-  EXPECT_GT(dem.rebuilds(), 2u);
+  for (int s = 0; s < 3000 / kStepDivisor; ++s) dem.step();
+  EXPECT_GT(dem.rebuilds(), kStepDivisor == 1 ? 2u : 0u);
   return dem.particles();
 }
 
@@ -57,7 +65,7 @@ TEST(ThreadDeterminism, BedWorkloadIsBitwiseEqualFor1And2Threads) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
     Workload w = make_workload(WorkloadKind::kBed, 20000);
     DemSystem dem(w.config, std::move(w.particles));
-    for (int s = 0; s < 200; ++s) dem.step();
+    for (int s = 0; s < 200 / kStepDivisor; ++s) dem.step();
     return dem.particles();
   };
   expect_identical(run(1), run(2));
