@@ -27,7 +27,7 @@ struct CellGrid {
   std::uint64_t cell_count() const { return dims[0] * dims[1] * dims[2]; }
   std::uint64_t coord(unsigned axis, double p) const {
     const double c = (p - origin[axis]) * inv_h;
-    if (!(c > 0.0)) return 0;  // also catches NaN
+    if (!(c > 0.0)) return 0;                                         // also catches NaN
     if (c >= static_cast<double>(dims[axis])) return dims[axis] - 1;  // clamp before converting
     return static_cast<std::uint64_t>(c);
   }
