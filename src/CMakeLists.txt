@@ -12,6 +12,9 @@ add_library(pollen_core STATIC
   io/case_file.cpp
   io/dem_case.cpp
   io/lammps_data.cpp
+  gas/boundaries.cpp
+  gas/gas_case_io.cpp
+  gas/probes.cpp
   util/state_hash.cpp
   util/peak_rss.cpp
 )

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <sstream>
 
 namespace pollen {
@@ -204,6 +205,53 @@ std::array<double, 3> CaseFile::vec3(const std::string& key,
   }
   record(key, toml::array{v[0], v[1], v[2]});
   return v;
+}
+
+std::vector<double> CaseFile::numbers(const std::string& key, std::size_t count,
+                                      std::optional<std::vector<double>> fallback) {
+  const toml::node* n = find(key);
+  const std::string want = fmt::format("expected an array of {} numbers", count);
+  std::vector<double> v;
+  if (!n) {
+    if (!fallback) fail(key, fmt::format("missing (an array of {} numbers is required)", count));
+    v = *fallback;
+    if (v.size() != count) fail(key, want + " (the default has the wrong length)");
+  } else {
+    const auto* a = n->as_array();
+    if (!a || a->size() != count) fail(key, want);
+    for (const auto& e : *a) {
+      if (auto d = e.value_exact<double>()) {
+        v.push_back(*d);
+      } else if (auto k = e.value_exact<std::int64_t>()) {
+        v.push_back(static_cast<double>(*k));
+      } else {
+        fail(key, want);
+      }
+    }
+  }
+  toml::array resolved;
+  for (double x : v) resolved.push_back(x);
+  record(key, std::move(resolved));
+  return v;
+}
+
+std::vector<std::string> CaseFile::table_names(const std::string& key) const {
+  std::vector<std::string> names;
+  const toml::node* n = find(key);
+  const auto* t = n ? n->as_table() : nullptr;
+  if (!t) return names;
+  // toml::table iterates in key order; sort by source line for file order. Tables added by
+  // --set have no line (0) and go last, in key order (stable sort).
+  std::vector<std::pair<std::uint32_t, std::string>> found;
+  for (const auto& [k, v] : *t) {
+    if (!v.is_table()) continue;
+    const auto line = v.source().begin.line;
+    found.emplace_back(line > 0 ? line : UINT32_MAX, std::string(k.str()));
+  }
+  std::stable_sort(found.begin(), found.end(),
+                   [](const auto& x, const auto& y) { return x.first < y.first; });
+  for (auto& f : found) names.push_back(std::move(f.second));
+  return names;
 }
 
 void CaseFile::reject_unknown_keys() const {

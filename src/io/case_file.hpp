@@ -36,7 +36,13 @@ class CaseFile {
   std::string string(const std::string& key, std::optional<std::string> fallback = std::nullopt);
   std::array<double, 3> vec3(const std::string& key,
                              std::optional<std::array<double, 3>> fallback = std::nullopt);
+  /// An array of exactly `count` numbers (integers accepted), recorded like the others.
+  std::vector<double> numbers(const std::string& key, std::size_t count,
+                              std::optional<std::vector<double>> fallback = std::nullopt);
   bool has(const std::string& key) const;
+  /// Names of the sub-tables under `key` (e.g. the NAMEs of [patches.NAME]) in file order;
+  /// empty if `key` is absent. Marks nothing as read: each sub-table's keys still must be.
+  std::vector<std::string> table_names(const std::string& key) const;
 
   /// Throws CaseError naming the first key that was never read.
   void reject_unknown_keys() const;
