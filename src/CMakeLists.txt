@@ -15,6 +15,7 @@ add_library(pollen_core STATIC
   gas/boundaries.cpp
   gas/gas_case_io.cpp
   gas/probes.cpp
+  gas/pressure_solver.cpp
   util/state_hash.cpp
   util/peak_rss.cpp
 )

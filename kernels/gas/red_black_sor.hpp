@@ -1,0 +1,195 @@
+#pragma once
+// Red-black successive over-relaxation (SOR) for a seven-point system, one x-row at a time.
+//
+// The system, per interior cell P with neighbours E, W, N, S, T, B (x+, x-, y+, y-, z+, z-):
+//   a_P x_P = a_E x_E + a_W x_W + a_N x_N + a_S x_S + a_T x_T + a_B x_B + b
+// Point SOR (Saad, Iterative Methods for Sparse Linear Systems, 2nd ed. 2003, Sec. 4.1,
+// Eq. 4.8; Versteeg & Malalasekera, An Introduction to CFD, 2nd ed. 2007, Sec. 7.4):
+//   x_P <- (1 - omega) x_P + omega (sum_nb a_nb x_nb + b) / a_P,      0 < omega < 2,
+// a Gauss-Seidel step (omega = 1) blended with the old value. Colouring the cells like a
+// chessboard, red = (i + j + k) even, black = odd, makes every neighbour of a red cell black and
+// vice versa, so all cells of one colour can be updated in any order, or at once, with the same
+// result (Saad Sec. 12.4.1): one iteration is a red sweep followed by a black sweep.
+//
+// The residual of cell P is r_P = b + sum_nb a_nb x_nb - a_P x_P.
+//
+// Layout: the padded layout of src/gas/grid.hpp, i fastest. A row kernel gets pointers to the
+// start (i = 0, the ghost) of one row of each array and the strides to the neighbouring rows;
+// it touches cells i in [1, nx]. Ghost values of x are read but, by the assembler's contract,
+// meet zero coefficients. Rows outside the system are expected as a_P = 1, a_nb = 0, b = x,
+// and are treated like every other cell.
+//
+// Vectorisation (AVX2 or AVX-512): a vector of W consecutive cells holds both colours; the
+// whole vector is computed and only the lanes of the colour being relaxed are stored, with a
+// masked store. The neighbours in the rows j +- 1 and k +- 1 are read with masked loads of the
+// same lanes: those are the cells of the other colour, which no task writes during this sweep,
+// while the lanes left out are being written by the task of that row. A full load would read
+// them (and throw them away): harmless on x86, but a data race in the C++ sense and a
+// ThreadSanitizer report. E, W and P lie in the kernel's own row (see sor_row).
+// Without AVX (the `baseline` SIMD preset) the row is relaxed by the scalar loop alone.
+// The scalar tail repeats the vector arithmetic operation for operation, so a cell's value does
+// not depend on whether it fell in the body or the tail (no FMA contraction: -ffp-contract=off).
+#include <immintrin.h>
+
+#include <cmath>
+#include <cstddef>
+#include <type_traits>
+
+#include "kernels/simd/ops.hpp"
+
+namespace pollen::gas {
+
+/// Pointers to one row (at i = 0) of the eight arrays of a seven-point system.
+struct SevenPointRow {
+  const double *a_p, *a_e, *a_w, *a_n, *a_s, *a_t, *a_b, *b;
+};
+
+namespace detail {
+
+#if defined(__AVX512F__) || defined(__AVX__)
+#define POLLEN_SOR_VECTOR 1
+// Lane masks selecting lanes lane0, lane0 + 2, ... (lane0 = 0 or 1), and the masked memory
+// operations, which neither read nor write the lanes left out.
+#if defined(__AVX512F__)
+static_assert(simd::kWidth == 8);
+using LaneMask = __mmask8;
+inline LaneMask alternate_lanes(std::size_t lane0) {
+  return lane0 == 0 ? 0x55 : 0xAA;
+}
+inline simd::Batch load_lanes(const double* p, LaneMask m) {
+  return _mm512_maskz_loadu_pd(m, p);
+}
+inline void store_lanes(double* p, LaneMask m, const simd::Batch& v) {
+  _mm512_mask_storeu_pd(p, m, v);
+}
+// (c1, ..., c7, n0) and (p7, c0, ..., c6): the E and W neighbours of the vector c.
+inline simd::Batch east_of(const simd::Batch& c, const simd::Batch& n) {
+  return _mm512_castsi512_pd(
+      _mm512_alignr_epi64(_mm512_castpd_si512(n), _mm512_castpd_si512(c), 1));
+}
+inline simd::Batch west_of(const simd::Batch& p, const simd::Batch& c) {
+  return _mm512_castsi512_pd(
+      _mm512_alignr_epi64(_mm512_castpd_si512(c), _mm512_castpd_si512(p), 7));
+}
+#else
+static_assert(simd::kWidth == 4);
+using LaneMask = __m256i;
+inline LaneMask alternate_lanes(std::size_t lane0) {
+  return lane0 == 0 ? _mm256_setr_epi64x(-1, 0, -1, 0) : _mm256_setr_epi64x(0, -1, 0, -1);
+}
+inline simd::Batch load_lanes(const double* p, LaneMask m) {
+  return _mm256_maskload_pd(p, m);
+}
+inline void store_lanes(double* p, LaneMask m, const simd::Batch& v) {
+  _mm256_maskstore_pd(p, m, v);
+}
+// (c1, c2, c3, n0) and (p3, c0, c1, c2): the E and W neighbours of the vector c.
+inline simd::Batch east_of(const simd::Batch& c, const simd::Batch& n) {
+  const __m256d t = _mm256_permute2f128_pd(c, n, 0x21);  // (c2, c3, n0, n1)
+  return _mm256_shuffle_pd(c, t, 0b0101);
+}
+inline simd::Batch west_of(const simd::Batch& p, const simd::Batch& c) {
+  const __m256d t = _mm256_permute2f128_pd(p, c, 0x21);  // (p2, p3, c0, c1)
+  return _mm256_shuffle_pd(t, c, 0b0101);
+}
+#endif
+#endif
+
+/// sum_nb a_nb x_nb + b at cell i of the row, in a fixed order for double and batch: x_e, x_w
+/// are the E and W values, `load` loads coefficients, `far` the N, S, T, B neighbours.
+template <class T, class Load, class Far>
+[[gnu::always_inline]] inline T neighbour_sum(const SevenPointRow& r, const double* x,
+                                              std::size_t i, std::size_t sy, std::size_t sz,
+                                              const T& x_e, const T& x_w, Load load, Far far) {
+  T s = load(r.a_e + i) * x_e;
+  s += load(r.a_w + i) * x_w;
+  s += load(r.a_n + i) * far(x + i + sy);
+  s += load(r.a_s + i) * far(x + i - sy);
+  s += load(r.a_t + i) * far(x + i + sz);
+  s += load(r.a_b + i) * far(x + i - sz);
+  s += load(r.b + i);
+  return s;
+}
+
+inline double load_scalar(const double* p) {
+  return *p;
+}
+inline simd::Batch load_batch(const double* p) {
+  return simd::Batch::load_unaligned(p);
+}
+
+}  // namespace detail
+
+/// One SOR update of the cells of one colour in one row.
+///   in:  r (coefficients and source of the row), nx, sy, sz (strides of the N and T rows),
+///        first (1 or 2: the smallest i in [1, nx] of the colour), omega
+///   in/out: x (the row of the unknown at i = 0; neighbouring rows are read)
+inline void sor_row(const SevenPointRow r, double* x, std::size_t nx, std::size_t sy,
+                    std::size_t sz, std::size_t first, double omega) {
+  // r is taken by value: the row pointers then live in registers; through a reference the
+  // compiler must reload them after every store to x, which might alias them.
+  const double keep = 1.0 - omega;
+  std::size_t i = 1;
+#if defined(POLLEN_SOR_VECTOR)
+  using B = simd::Batch;
+  constexpr std::size_t W = simd::kWidth;
+  const B omega_v(omega), keep_v(keep);
+  // Vectors start at i = 1; W is even, so the colour sits in the same lanes of every vector.
+  const detail::LaneMask mask = detail::alternate_lanes(first - 1);
+  const auto far = [&](const double* p) { return detail::load_lanes(p, mask); };
+  // E and W come from registers (the vectors before and after), not from loads at i + 1 and
+  // i - 1: those would overlap the masked store of the vector just written, and a load that
+  // straddles an in-flight store cannot be forwarded and waits for it (2.4x slower, measured).
+  // Only the other colour's lanes of E and W are used, and those are not written in this sweep,
+  // so the values loaded before the stores are the right ones. Lanes that lie outside the row
+  // (before the ghost at 0, after the one at nx + 1) are broadcast instead of loaded: they
+  // belong to rows that other tasks write.
+  B prev(x[0]);
+  B cur = nx >= W ? B::load_unaligned(x + i) : B(0.0);
+  for (; i + W <= nx + 1; i += W) {
+    const B next = i + 2 * W <= nx + 2 ? B::load_unaligned(x + i + W) : B(x[i + W]);
+    const B gs = detail::neighbour_sum<B>(r, x, i, sy, sz, detail::east_of(cur, next),
+                                          detail::west_of(prev, cur), detail::load_batch, far) /
+                 B::load_unaligned(r.a_p + i);
+    detail::store_lanes(x + i, mask, keep_v * cur + omega_v * gs);
+    prev = cur;
+    cur = next;
+  }
+#endif
+  // Scalar tail (or the whole row): the remaining cells with the parity of `first`.
+  i += (i + first) % 2;
+  for (; i <= nx; i += 2) {
+    const double gs = detail::neighbour_sum<double>(r, x, i, sy, sz, x[i + 1], x[i - 1],
+                                                    detail::load_scalar, detail::load_scalar) /
+                      r.a_p[i];
+    x[i] = keep * x[i] + omega * gs;
+  }
+}
+
+/// L1 norm of the residual, sum over i in [1, nx] of |b + sum_nb a_nb x_nb - a_P x_P|, of one
+/// row. Vector lanes are accumulated separately and added in lane order, then the tail: a fixed
+/// order for a given nx. Reads only, so full loads are safe here.
+inline double residual_row_l1(const SevenPointRow& r, const double* x, std::size_t nx,
+                              std::size_t sy, std::size_t sz) {
+  using B = simd::Batch;
+  constexpr std::size_t W = simd::kWidth;
+  B acc(0.0);
+  std::size_t i = 1;
+  for (; i + W <= nx + 1; i += W) {
+    const B res = detail::neighbour_sum<B>(r, x, i, sy, sz, B::load_unaligned(x + i + 1),
+                                           B::load_unaligned(x + i - 1), detail::load_batch,
+                                           detail::load_batch) -
+                  B::load_unaligned(r.a_p + i) * B::load_unaligned(x + i);
+    acc += xsimd::abs(res);
+  }
+  double sum = simd::lane_sum(acc);
+  for (; i <= nx; ++i) {
+    const double res = detail::neighbour_sum<double>(r, x, i, sy, sz, x[i + 1], x[i - 1],
+                                                     detail::load_scalar, detail::load_scalar) -
+                       r.a_p[i] * x[i];
+    sum += std::fabs(res);
+  }
+  return sum;
+}
+
+}  // namespace pollen::gas

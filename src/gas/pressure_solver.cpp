@@ -1,0 +1,160 @@
+// Red-black SOR driver: threads, row order and convergence checks; the update itself is
+// kernels/gas/red_black_sor.hpp.
+//
+// Rows. The interior x-rows (j, k), j in [1, ny], k in [1, nz], are numbered r = (j - 1) +
+// ny (k - 1). A row's neighbours (j +- 1, k +- 1) are at most L rows away, L = ny in 3-D and
+// L = 1 when nz = 1.
+//
+// One iteration, fused. Relaxing red everywhere and then black everywhere streams the eight
+// coefficient arrays twice. Instead, each task walks its block of rows [r0, r1) once: red on
+// row r, then black on row q = r - L, whose red neighbours (rows q - L .. q + L) are final by
+// then, while no red row still to come reads row q (they are more than L rows away). This
+// holds inside a block; a block's first and last L rows need red rows of the neighbouring
+// blocks, so their black sweep waits for a second parallel loop. Every cell is updated from
+// exactly the values the plain red-then-black order gives, so the result is the same bit for
+// bit for any block count (thread count), and the same as the textbook order.
+//
+// Races. In the first loop a task reads, as N/S/T/B neighbours, black cells of its neighbour
+// blocks' edge rows (written only in the second loop) and writes red cells that only its own
+// block reads as neighbours; the kernel's masked loads and stores touch nothing else. In the
+// second loop tasks read red cells only and write black cells of their own rows.
+//
+// Residual. Per-row L1 sums land in an array indexed by row and are added serially in row
+// order, so the norm does not depend on how TBB splits the range.
+#include "src/gas/pressure_solver.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <vector>
+
+#include "kernels/gas/red_black_sor.hpp"
+#include "src/util/parallel.hpp"
+
+namespace pollen::gas {
+
+namespace {
+
+constexpr int kRed = 0;    // (i + j + k) even
+constexpr int kBlack = 1;  // (i + j + k) odd
+
+struct RowSpace {
+  std::size_t nx, ny, rows, lag, sy, sz;
+  explicit RowSpace(const Grid& g)
+      : nx(std::size_t(g.nx())),
+        ny(std::size_t(g.ny())),
+        rows(std::size_t(g.ny()) * std::size_t(g.nz())),
+        lag(g.nz() > 1 ? std::size_t(g.ny()) : 1),
+        sy(g.stride(1)),
+        sz(g.stride(2)) {}
+  // Offset of (i = 0, j, k) of row r in the padded layout.
+  std::size_t base(std::size_t r) const { return (r % ny + 1) * sy + (r / ny + 1) * sz; }
+  std::size_t parity(std::size_t r) const { return (r % ny + 1 + r / ny + 1) % 2; }
+};
+
+SevenPointRow row_of(const SevenPointSystem& s, std::size_t base) {
+  return {s.a_p.data() + base, s.a_e.data() + base, s.a_w.data() + base, s.a_n.data() + base,
+          s.a_s.data() + base, s.a_t.data() + base, s.a_b.data() + base, s.b.data() + base};
+}
+
+void relax(const RowSpace& rs, const SevenPointSystem& s, double* x, std::size_t r, int colour,
+           double omega) {
+  const std::size_t base = rs.base(r);
+  // Smallest i >= 1 with (i + j + k) % 2 == colour.
+  const std::size_t first = (1 + rs.parity(r)) % 2 == std::size_t(colour) ? 1 : 2;
+  sor_row(row_of(s, base), x + base, rs.nx, rs.sy, rs.sz, first, omega);
+}
+
+// Blocks: one per thread that may run (performance only; results do not depend on it), each
+// at least 2 L rows so that its pipeline has an inside.
+std::size_t block_count(const RowSpace& rs) {
+  const std::size_t threads = std::min<std::size_t>(
+      tbb::this_task_arena::max_concurrency(),
+      tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
+  return std::clamp<std::size_t>(rs.rows / (2 * rs.lag), 1, std::max<std::size_t>(threads, 1));
+}
+
+void iterate_once(const RowSpace& rs, const SevenPointSystem& s, double* x, double omega,
+                  std::size_t blocks) {
+  const std::size_t L = rs.lag;
+  auto block = [&](std::size_t b) {
+    return std::pair{rs.rows * b / blocks, rs.rows * (b + 1) / blocks};
+  };
+  using Range = tbb::blocked_range<std::size_t>;
+  // Loop 1: red on every row, black on the rows at least L inside the block.
+  pollen::parallel_for(Range(0, blocks, 1), [&](const Range& br) {
+    for (std::size_t b = br.begin(); b != br.end(); ++b) {
+      const auto [r0, r1] = block(b);
+      for (std::size_t r = r0; r < r1; ++r) {
+        relax(rs, s, x, r, kRed, omega);
+        if (r >= r0 + 2 * L) relax(rs, s, x, r - L, kBlack, omega);  // q = r - L >= r0 + L
+      }
+    }
+  });
+  // Loop 2: black on the first and last L rows of every block (all red rows are final now).
+  pollen::parallel_for(Range(0, blocks, 1), [&](const Range& br) {
+    for (std::size_t b = br.begin(); b != br.end(); ++b) {
+      const auto [r0, r1] = block(b);
+      const std::size_t low_end = std::min(r0 + L, r1);
+      for (std::size_t r = r0; r < low_end; ++r) relax(rs, s, x, r, kBlack, omega);
+      for (std::size_t r = std::max(r1 >= L ? r1 - L : 0, low_end); r < r1; ++r)
+        relax(rs, s, x, r, kBlack, omega);
+    }
+  });
+}
+
+double residual_with(const RowSpace& rs, const SevenPointSystem& s, const double* x,
+                     std::vector<double>& per_row) {
+  per_row.assign(rs.rows, 0.0);
+  using Range = tbb::blocked_range<std::size_t>;
+  pollen::parallel_for(Range(0, rs.rows, 16), [&](const Range& rr) {
+    for (std::size_t r = rr.begin(); r != rr.end(); ++r) {
+      const std::size_t base = rs.base(r);
+      per_row[r] = residual_row_l1(row_of(s, base), x + base, rs.nx, rs.sy, rs.sz);
+    }
+  });
+  double sum = 0.0;
+  for (double v : per_row) sum += v;  // row order: fixed
+  return sum;
+}
+
+}  // namespace
+
+void sor_iterate(const Grid& grid, const SevenPointSystem& system, Field& x, double omega,
+                 int iterations) {
+  const RowSpace rs(grid);
+  const std::size_t blocks = block_count(rs);
+  for (int it = 0; it < iterations; ++it) iterate_once(rs, system, x.data(), omega, blocks);
+}
+
+double residual_l1(const Grid& grid, const SevenPointSystem& system, const Field& x) {
+  std::vector<double> per_row;
+  return residual_with(RowSpace(grid), system, x.data(), per_row);
+}
+
+SorResult solve_red_black_sor(const Grid& grid, const SevenPointSystem& system, Field& x,
+                              const SorSettings& settings) {
+  const RowSpace rs(grid);
+  const std::size_t blocks = block_count(rs);
+  std::vector<double> per_row;
+  SorResult result;
+  result.initial_residual = residual_with(rs, system, x.data(), per_row);
+  const double target =
+      std::max(settings.relative_tolerance * result.initial_residual, settings.absolute_tolerance);
+  result.residual = result.initial_residual;
+  result.converged = result.residual <= target;
+  const int check_every = std::max(settings.check_every, 1);
+  while (!result.converged && result.iterations < settings.max_iterations) {
+    const int n = std::min(check_every, settings.max_iterations - result.iterations);
+    for (int it = 0; it < n; ++it) iterate_once(rs, system, x.data(), settings.omega, blocks);
+    result.iterations += n;
+    result.residual = residual_with(rs, system, x.data(), per_row);
+    result.converged = result.residual <= target;
+  }
+  return result;
+}
+
+}  // namespace pollen::gas

@@ -1,0 +1,46 @@
+#pragma once
+// Red-black successive over-relaxation for the seven-point systems of the gas solver (the
+// SIMPLE pressure correction, paper Sec. 2.2):
+//   a_p x_P = a_e x_E + a_w x_W + a_n x_N + a_s x_S + a_t x_T + a_b x_B + b
+// on the interior cells of a Grid, all arrays in the grid's padded layout. Boundary
+// conditions are folded into a_p and b by whoever assembles the system, with the coefficient
+// towards a ghost cell set to zero, so ghost values of x never enter.
+#include "src/gas/grid.hpp"
+
+namespace pollen::gas {
+
+struct SevenPointSystem {
+  Field a_p, a_e, a_w, a_n, a_s, a_t, a_b, b;
+  explicit SevenPointSystem(const Grid& g)
+      : a_p(make_field(g, 1.0)), a_e(make_field(g)), a_w(make_field(g)), a_n(make_field(g)),
+        a_s(make_field(g)), a_t(make_field(g)), a_b(make_field(g)), b(make_field(g)) {}
+};
+
+struct SorSettings {
+  double omega = 1.8;                // over-relaxation factor, 0 < omega < 2
+  double relative_tolerance = 1e-6;  // stop when residual <= relative * initial residual ...
+  double absolute_tolerance = 0.0;   // ... or residual <= absolute
+  int max_iterations = 10000;
+  int check_every = 10;              // residual evaluated every this many sweeps
+};
+
+struct SorResult {
+  int iterations = 0;
+  double initial_residual = 0.0;  // L1 norm of b + sum a_nb x_nb - a_p x_P over interior cells
+  double residual = 0.0;
+  bool converged = false;
+};
+
+/// Solves in place; x holds the initial guess. Bitwise the same result for any thread count.
+SorResult solve_red_black_sor(const Grid& grid, const SevenPointSystem& system, Field& x,
+                              const SorSettings& settings);
+
+/// `iterations` SOR iterations (each a red sweep then a black sweep) without residual checks;
+/// what solve_red_black_sor repeats between checks. Bitwise the same for any thread count.
+void sor_iterate(const Grid& grid, const SevenPointSystem& system, Field& x, double omega,
+                 int iterations = 1);
+
+/// The residual norm used above (L1 over interior cells, summed in a fixed order).
+double residual_l1(const Grid& grid, const SevenPointSystem& system, const Field& x);
+
+}  // namespace pollen::gas
