@@ -16,6 +16,10 @@ add_library(pollen_core STATIC
   gas/gas_case_io.cpp
   gas/probes.cpp
   gas/pressure_solver.cpp
+  gas/gas_solver.cpp
+  gas/k_epsilon.cpp
+  gas/gas_case.cpp
+  util/write_text.cpp
   util/state_hash.cpp
   util/peak_rss.cpp
 )
@@ -28,6 +32,7 @@ add_executable(pollen
   cli/main.cpp
   cli/bench_dem_command.cpp
   cli/run_command.cpp
+  cli/gas_run_command.cpp
 )
 target_link_libraries(pollen PRIVATE pollen_core CLI11::CLI11 fmt::fmt)
 target_compile_options(pollen PRIVATE -Wall -Wextra)

@@ -11,9 +11,12 @@
 #include <filesystem>
 #include <memory>
 
+#include "src/cli/gas_run_command.hpp"
+#include "src/gas/gas_case.hpp"
 #include "src/io/dem_case.hpp"
 #include "src/util/peak_rss.hpp"
 #include "src/util/state_hash.hpp"
+#include "src/util/write_text.hpp"
 
 namespace pollen {
 
@@ -33,24 +36,29 @@ CaseFile load_case(const RunOptions& o, DemCase& dem) {
   return f;
 }
 
-void write_text(const std::filesystem::path& path, const std::string& text) {
-  // Written beside, then renamed: a crash never leaves a half-written file under the name.
-  const auto tmp = path.string() + ".tmp";
-  {
-    auto out = fmt::output_file(tmp);
-    out.print("{}", text);
-  }
-  std::filesystem::rename(tmp, path);
+// A case with a gas grid and no particles is a gas-only case.
+bool is_gas_only(const CaseFile& f) {
+  return f.has("grid") && !f.has("particles");
+}
+
+CaseFile load_overridden(const RunOptions& o) {
+  CaseFile f = CaseFile::load(o.case_path);
+  for (const auto& s : o.sets) f.set(s);
+  return f;
 }
 
 void run_case(const RunOptions& o) {
-  DemCase c;
-  CaseFile f = load_case(o, c);
   const int threads = o.threads > 0 ? o.threads : tbb::info::default_concurrency();
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   const std::filesystem::path out =
       o.out.empty() ? std::filesystem::path("runs") / std::filesystem::path(o.case_path).stem()
                     : std::filesystem::path(o.out);
+  if (CaseFile gas_file = load_overridden(o); is_gas_only(gas_file)) {
+    run_gas_case(gas_file, out, threads);
+    return;
+  }
+  DemCase c;
+  CaseFile f = load_case(o, c);
   std::filesystem::create_directories(out);
   write_text(out / "case_resolved.toml", f.resolved_toml() + "\n");
 
@@ -122,6 +130,13 @@ void add_run_commands(CLI::App& app) {
   check->add_option("case", c->case_path, "case file (TOML)")->required()->check(CLI::ExistingFile);
   check->add_option("--set", c->sets, "override a case-file key: key.path=value (repeatable)");
   check->callback([c] {
+    if (CaseFile f = load_overridden(*c); is_gas_only(f)) {
+      const auto g = gas::read_gas_case(f);
+      f.reject_unknown_keys();
+      fmt::print("{}: ok (gas only, {} cells, {} patches, {} probe lines)\n", c->case_path,
+                 g.grid.interior_cells(), g.boundaries.patches.size(), g.probes.size());
+      return;
+    }
     DemCase dem;
     load_case(*c, dem);
     fmt::print("{}: ok (dt = {:.4g} s, Tsuji bound {:.4g} s)\n", c->case_path, dem.config.dt,

@@ -1,0 +1,101 @@
+#include "src/gas/gas_case.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "src/gas/gas_case_io.hpp"
+
+namespace pollen::gas {
+
+namespace {
+
+Grid read_grid(CaseFile& f) {
+  Grid g;
+  const auto cells = f.numbers("grid.cells", 3);
+  for (int a = 0; a < 3; ++a) {
+    if (cells[a] < 1 || cells[a] != std::floor(cells[a]) || cells[a] > 4096)
+      f.fail("grid.cells", "expected three whole numbers of cells in [1, 4096]");
+    g.cells[a] = static_cast<int>(cells[a]);
+  }
+  const auto size = f.numbers("grid.size", 3);
+  for (int a = 0; a < 3; ++a) {
+    if (!(size[a] > 0.0)) f.fail("grid.size", "box edge lengths must be positive [m]");
+    g.size[a] = size[a];
+  }
+  return g;
+}
+
+SorSettings read_sor(CaseFile& f, const std::string& prefix, const SorSettings& d) {
+  SorSettings s;
+  s.omega = f.number(prefix + "omega", d.omega, 0.01, 1.99);
+  s.relative_tolerance = f.number(prefix + "tolerance", d.relative_tolerance, 0.0, 1.0);
+  s.max_iterations =
+      static_cast<int>(f.integer(prefix + "max_iterations", d.max_iterations, 1, 10000000));
+  s.check_every = d.check_every;
+  return s;
+}
+
+}  // namespace
+
+GasCase read_gas_case(CaseFile& f) {
+  GasCase c;
+  c.grid = read_grid(f);
+  GasSettings& s = c.settings;
+  const GasSettings d;
+  s.density = f.number("gas.density", d.density, 1e-6, 1e6);
+  s.viscosity = f.number("gas.viscosity", d.viscosity, 1e-12, 1e6);
+  const std::string turbulence = f.string("gas.turbulence", "k-epsilon");
+  if (turbulence == "k-epsilon") {
+    s.turbulence = TurbulenceModel::k_epsilon;
+  } else if (turbulence == "laminar") {
+    s.turbulence = TurbulenceModel::laminar;
+  } else {
+    f.fail("gas.turbulence", "expected \"k-epsilon\" or \"laminar\", found \"" + turbulence + "\"");
+  }
+  s.gravity = f.vec3("body.gravity", std::array<double, 3>{0.0, 0.0, -9.8});
+  s.frame_acceleration.t = {0.0};
+  s.frame_acceleration.value = {f.vec3("body.frame_acceleration", std::array<double, 3>{})};
+
+  const std::string mode = f.string("gas.mode", "steady");
+  if (mode == "steady") {
+    c.mode = RunMode::steady;
+    c.max_iterations =
+        static_cast<int>(f.integer("gas.max_iterations", c.max_iterations, 1, 100000000));
+  } else if (mode == "transient") {
+    c.mode = RunMode::transient;
+    c.dt = f.number("gas.dt", std::nullopt, 1e-12, 1e6);
+    c.end_time = f.number("gas.end_time", std::nullopt, 0.0, 1e9);
+    c.output_interval = f.number("gas.output_interval", 0.0, 0.0, 1e9);
+  } else {
+    f.fail("gas.mode", "expected \"steady\" or \"transient\", found \"" + mode + "\"");
+  }
+  c.verbosity = static_cast<int>(f.integer("gas.verbosity", 1, 0, 2));
+
+  // Numerics.
+  s.central_blend = f.number("gas.solver.central_blend", d.central_blend, 0.0, 1.0);
+  const std::string algorithm = f.string("gas.solver.algorithm", "SIMPLE");
+  if (algorithm != "SIMPLE" && algorithm != "SIMPLEC")
+    f.fail("gas.solver.algorithm",
+           "expected \"SIMPLE\" or \"SIMPLEC\", found \"" + algorithm + "\"");
+  s.simplec = algorithm == "SIMPLEC";
+  s.relax_velocity = f.number("gas.solver.relax_velocity", d.relax_velocity, 0.01, 1.0);
+  s.relax_pressure = f.number("gas.solver.relax_pressure", d.relax_pressure, 0.01, 1.0);
+  s.relax_turbulence = f.number("gas.solver.relax_turbulence", d.relax_turbulence, 0.01, 1.0);
+  s.tolerance = f.number("gas.solver.tolerance", d.tolerance, 0.0, 1.0);
+  s.max_outer_iterations = static_cast<int>(
+      f.integer("gas.solver.max_outer_iterations", d.max_outer_iterations, 1, 100000));
+  // Pressure SOR: by default the optimum of the model problem, omega = 2 / (1 + sin(pi / n))
+  // with n the largest cell count (Young 1954; Saad 2003, Sec. 4.2.5): the pressure
+  // correction is a Poisson equation.
+  SorSettings pressure = d.pressure_sor;
+  const int n_max = std::max({c.grid.nx(), c.grid.ny(), c.grid.nz()});
+  pressure.omega = 2.0 / (1.0 + std::sin(3.141592653589793 / std::max(n_max, 2)));
+  s.pressure_sor = read_sor(f, "gas.solver.pressure_", pressure);
+  s.momentum_sor = read_sor(f, "gas.solver.momentum_", d.momentum_sor);
+
+  c.boundaries = read_boundaries(f, c.grid);
+  c.probes = read_probes(f, c.grid);
+  return c;
+}
+
+}  // namespace pollen::gas

@@ -1,0 +1,32 @@
+#pragma once
+// Reading a gas case: [grid], [gas], [gas.solver], [body], [walls.*], [patches.*], [probes.*].
+// Every key and its default is listed in docs/gas.md; unknown keys are errors (CaseFile).
+#include <string>
+#include <vector>
+
+#include "src/gas/boundaries.hpp"
+#include "src/gas/gas_settings.hpp"
+#include "src/gas/grid.hpp"
+#include "src/gas/probes.hpp"
+#include "src/io/case_file.hpp"
+
+namespace pollen::gas {
+
+enum class RunMode { steady, transient };
+
+struct GasCase {
+  Grid grid;
+  GasSettings settings;
+  Boundaries boundaries;
+  std::vector<ProbeLine> probes;
+  RunMode mode = RunMode::steady;
+  int max_iterations = 20000;    // steady: SIMPLE iterations allowed
+  double dt = 1e-3;              // transient [s]
+  double end_time = 1.0;         // transient [s]
+  double output_interval = 0.0;  // transient: probes also written every this many s (0: end)
+  int verbosity = 1;             // 0 quiet, 1 progress line, 2 residuals of every iteration
+};
+
+GasCase read_gas_case(CaseFile& file);
+
+}  // namespace pollen::gas

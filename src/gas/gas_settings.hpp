@@ -1,0 +1,49 @@
+#pragma once
+// Physical and numerical settings of the gas solver (read from a case file's [gas] table by
+// gas_case.cpp; every default is documented there and in docs/gas.md).
+#include <array>
+#include <vector>
+
+#include "src/gas/pressure_solver.hpp"
+
+namespace pollen::gas {
+
+enum class TurbulenceModel { laminar, k_epsilon };
+
+/// Piecewise-linear in time, constant beyond its ends; a single point is a constant.
+struct VectorSchedule {
+  std::vector<double> t;
+  std::vector<std::array<double, 3>> value;
+  std::array<double, 3> at(double time) const;
+};
+
+struct KEpsilonConstants {  // Launder & Spalding 1974, the standard set
+  double c_mu = 0.09, c_eps1 = 1.44, c_eps2 = 1.92, sigma_k = 1.0, sigma_eps = 1.3;
+  double kappa = 0.41, wall_e = 9.793;  // log law u+ = ln(E y+) / kappa
+};
+
+struct GasSettings {
+  double density = 1.205;     // rho [kg/m^3]
+  double viscosity = 2.0e-5;  // dynamic mu [Pa s]
+  TurbulenceModel turbulence = TurbulenceModel::k_epsilon;
+  KEpsilonConstants k_eps;
+  std::array<double, 3> gravity{0.0, 0.0, -9.8};  // [m/s^2]
+  VectorSchedule frame_acceleration;              // a of the box; the gas feels -a [m/s^2]
+
+  // Convection: implicit first-order upwind plus a deferred correction towards central
+  // differences, blended by this factor (0 = upwind, 1 = central; Khosla & Rubin 1974).
+  double central_blend = 1.0;
+  double turbulence_central_blend = 0.0;  // k and epsilon: upwind (bounded)
+
+  // SIMPLE (Patankar & Spalding 1972): under-relaxation and convergence per step.
+  bool simplec = false;  // SIMPLEC (Van Doormaal & Raithby 1984) instead of SIMPLE
+  double relax_velocity = 0.7;
+  double relax_pressure = 0.3;
+  double relax_turbulence = 0.7;
+  double tolerance = 1e-6;        // normalised continuity and momentum residuals
+  int max_outer_iterations = 50;  // per time step (transient)
+  SorSettings pressure_sor{1.8, 1e-3, 0.0, 2000, 10};
+  SorSettings momentum_sor{1.0, 1e-2, 0.0, 50, 5};
+};
+
+}  // namespace pollen::gas

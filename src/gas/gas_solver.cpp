@@ -1,0 +1,542 @@
+#include "src/gas/gas_solver.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "src/gas/cell_loops.hpp"
+#include "src/gas/k_epsilon.hpp"
+#include "src/gas/wall_function.hpp"
+#include "src/util/parallel.hpp"
+
+namespace pollen::gas {
+
+std::array<double, 3> VectorSchedule::at(double time) const {
+  if (t.empty()) return {0.0, 0.0, 0.0};
+  if (time <= t.front()) return value.front();
+  if (time >= t.back()) return value.back();
+  const auto hi = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), time) - t.begin());
+  const double w = (time - t[hi - 1]) / (t[hi] - t[hi - 1]);
+  std::array<double, 3> out{};
+  for (int a = 0; a < 3; ++a) out[a] = (1.0 - w) * value[hi - 1][a] + w * value[hi][a];
+  return out;
+}
+
+double Residuals::max(bool with_turbulence) const {
+  double m = std::max({continuity, momentum[0], momentum[1], momentum[2]});
+  if (with_turbulence) m = std::max({m, k, epsilon});
+  return m;
+}
+
+GasSolver::GasSolver(const Grid& grid, const GasSettings& settings, Boundaries boundaries)
+    : m_grid(grid),
+      m_settings(settings),
+      m_bc(std::move(boundaries)),
+      m_f(grid),
+      m_old(grid),
+      m_mass_flux{make_field(grid), make_field(grid), make_field(grid)},
+      m_momentum{SevenPointSystem(grid), SevenPointSystem(grid), SevenPointSystem(grid)},
+      m_d{make_field(grid), make_field(grid), make_field(grid)},
+      m_pressure(grid),
+      m_p_correction(make_field(grid)),
+      m_scalar(grid) {
+  // Reference mass flow for the continuity residual: the inflow, or for closed boxes
+  // (a lid-driven cavity) the flow a moving wall's speed would carry through the largest face.
+  double inflow = 0.0, wall_speed = 0.0;
+  for (int f = 0; f < 6; ++f) {
+    const auto& o = m_bc.openings[f];
+    const auto t = tangential_axes(static_cast<Face>(f));
+    const double area = grid.spacing(t[0]) * grid.spacing(t[1]);
+    for (double v : o.inflow_velocity) inflow += v * area;
+    for (double fo : o.outlet_fraction) m_has_outlet = m_has_outlet || fo > 0.0;
+    for (double v : m_bc.walls[f].velocity) wall_speed = std::max(wall_speed, std::abs(v));
+  }
+  const double largest_face = std::max(
+      {grid.size[0] * grid.size[1], grid.size[0] * grid.size[2], grid.size[1] * grid.size[2]});
+  m_reference_mass_flow =
+      settings.density * std::max(inflow, std::max(wall_speed, 1e-3) * largest_face);
+  // k and epsilon start from a small uniform level: the inlet's, or a laminar-like floor.
+  double k0 = 1e-8, eps0 = 1e-10;
+  for (const auto& p : m_bc.patches)
+    if (p.kind == PatchKind::inlet)
+      k0 = std::max(k0, inlet_k(p)), eps0 = std::max(eps0, inlet_epsilon(p, settings.k_eps.c_mu));
+  std::fill(m_f.k.begin(), m_f.k.end(), k0);
+  std::fill(m_f.epsilon.begin(), m_f.epsilon.end(), eps0);
+  update_eddy_viscosity();
+  apply_boundaries();
+  m_old = m_f;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Boundary values
+
+void GasSolver::apply_boundaries() {
+  const Grid& g = m_grid;
+  // Normal velocity on every boundary face: walls 0, inlets their inflow (into the box), the
+  // open part of outlets as last computed (update_outlet_velocities).
+  for (int a = 0; a < 3; ++a) {
+    const auto t = tangential_axes(min_face(a));
+    Field& u = m_f.velocity(a);
+    for (int side = 0; side < 2; ++side) {
+      const Face face = side == 0 ? min_face(a) : max_face(a);
+      const auto& o = m_bc.openings[static_cast<int>(face)];
+      const int plane = side == 0 ? 0 : g.cells[a];
+      const double into = side == 0 ? 1.0 : -1.0;  // sign of a velocity into the box
+      for (int ib = 0; ib < g.cells[t[1]]; ++ib)
+        for (int ia = 0; ia < g.cells[t[0]]; ++ia) {
+          Cell c{};
+          c[a] = plane;
+          c[t[0]] = ia + 1;
+          c[t[1]] = ib + 1;
+          const std::size_t at = o.at(ia, ib);
+          if (o.outlet_fraction[at] > 0.0) continue;  // set by update_outlet_velocities
+          u[g.index(c[0], c[1], c[2])] = into * o.inflow_velocity[at];
+        }
+    }
+  }
+  update_ghosts();
+}
+
+// Ghost cells: for each field, the value beyond the wall such that the average of ghost and
+// first interior value is the boundary value (or equal to the interior for zero gradient).
+void GasSolver::update_ghosts() {
+  const Grid& g = m_grid;
+  for (int d = 0; d < 3; ++d) {
+    const auto t = tangential_axes(min_face(d));
+    for (int side = 0; side < 2; ++side) {
+      const Face face = side == 0 ? min_face(d) : max_face(d);
+      const auto& o = m_bc.openings[static_cast<int>(face)];
+      const WallCondition& wall = m_bc.walls[static_cast<int>(face)];
+      const int ghost = side == 0 ? 0 : g.cells[d] + 1;
+      const int inner = side == 0 ? 1 : g.cells[d];
+      for (int ib = 0; ib < g.cells[t[1]]; ++ib)
+        for (int ia = 0; ia < g.cells[t[0]]; ++ia) {
+          Cell cg{}, ci{};
+          cg[d] = ghost;
+          ci[d] = inner;
+          cg[t[0]] = ci[t[0]] = ia + 1;
+          cg[t[1]] = ci[t[1]] = ib + 1;
+          const std::size_t gi = g.index(cg[0], cg[1], cg[2]);
+          const std::size_t ii = g.index(ci[0], ci[1], ci[2]);
+          const std::size_t at = o.at(ia, ib);
+          const double f_in = o.inlet_fraction[at], f_out = o.outlet_fraction[at];
+          const double f_wall = std::max(0.0, 1.0 - f_in - f_out);
+          // Tangential velocity components: wall value on the wall part (or slip), 0 on
+          // inlets (normal inflow), zero gradient on outlets.
+          for (int a : t) {
+            Field& u = m_f.velocity(a);
+            const double ui = u[ii];
+            const double uw = wall.kind == WallKind::moving ? wall.velocity[a] : 0.0;
+            const double wall_value = wall.kind == WallKind::slip ? ui : 2.0 * uw - ui;
+            u[gi] = f_wall * wall_value + f_in * (-ui) + f_out * ui;
+          }
+          // Cell-centred scalars. Pressure: zero gradient at walls and inlets, the outlet
+          // pressure on outlets. k, epsilon: inlet values, zero gradient elsewhere (wall
+          // functions fix the wall-adjacent cells themselves).
+          const double p_out = f_out > 0.0 ? o.outlet_pressure[at] / f_out : 0.0;
+          m_f.p[gi] = (1.0 - f_out) * m_f.p[ii] + f_out * (2.0 * p_out - m_f.p[ii]);
+          if (f_in > 0.0) {
+            const double k_in = o.inlet_k[at] / f_in, e_in = o.inlet_epsilon[at] / f_in;
+            m_f.k[gi] = (1.0 - f_in) * m_f.k[ii] + f_in * (2.0 * k_in - m_f.k[ii]);
+            m_f.epsilon[gi] =
+                (1.0 - f_in) * m_f.epsilon[ii] + f_in * (2.0 * e_in - m_f.epsilon[ii]);
+          } else {
+            m_f.k[gi] = m_f.k[ii];
+            m_f.epsilon[gi] = m_f.epsilon[ii];
+          }
+          m_f.nu_t[gi] = m_f.nu_t[ii];
+          m_f.void_fraction[gi] = m_f.void_fraction[ii];
+          for (int a = 0; a < 3; ++a) m_f.interphase_force[a][gi] = m_f.interphase_force[a][ii];
+        }
+    }
+  }
+}
+
+// Outlet faces: the velocity of the open part is the zero-gradient extrapolation of the first
+// interior face, plus the SIMPLE pressure-driven part d (p_P - p_out) (OpenFOAM's fixed
+// pressure / zero-gradient velocity outlet in its SIMPLE form). The d coefficient of an outlet
+// face is stored in m_d at the face position (distance from the cell centre: h / 2).
+void GasSolver::update_outlet_velocities() {
+  if (!m_has_outlet) return;
+  const Grid& g = m_grid;
+  for (int a = 0; a < 3; ++a) {
+    const auto t = tangential_axes(min_face(a));
+    Field& u = m_f.velocity(a);
+    const double area = g.cell_volume() / g.spacing(a);
+    for (int side = 0; side < 2; ++side) {
+      const Face face = side == 0 ? min_face(a) : max_face(a);
+      const auto& o = m_bc.openings[static_cast<int>(face)];
+      const int plane = side == 0 ? 0 : g.cells[a];
+      const int adjacent = side == 0 ? 1 : g.cells[a] - 1;  // first interior face
+      const int cell = side == 0 ? 1 : g.cells[a];
+      const double out = side == 0 ? -1.0 : 1.0;  // sign of a velocity out of the box
+      for (int ib = 0; ib < g.cells[t[1]]; ++ib)
+        for (int ia = 0; ia < g.cells[t[0]]; ++ia) {
+          const std::size_t at = o.at(ia, ib);
+          const double f_out = o.outlet_fraction[at];
+          if (f_out <= 0.0) continue;
+          Cell cb{}, cn{}, cc{};
+          cb[a] = plane, cn[a] = adjacent, cc[a] = cell;
+          cb[t[0]] = cn[t[0]] = cc[t[0]] = ia + 1;
+          cb[t[1]] = cn[t[1]] = cc[t[1]] = ib + 1;
+          const std::size_t bi = g.index(cb[0], cb[1], cb[2]);
+          const std::size_t ni = g.index(cn[0], cn[1], cn[2]);
+          const std::size_t ci = g.index(cc[0], cc[1], cc[2]);
+          const double p_out = o.outlet_pressure[at] / f_out;
+          // a_p of the adjacent interior momentum node; 2 for the half-cell distance.
+          const double a_p = g.cells[a] > 1 ? m_momentum[a].a_p[ni] : 0.0;
+          const double d_open = a_p > 0.0 ? 2.0 * m_f.void_fraction[ci] * area / a_p : 0.0;
+          const double u_open = (g.cells[a] > 1 ? u[ni] : 0.0) + out * d_open * (m_f.p[ci] - p_out);
+          u[bi] = -out * o.inflow_velocity[at] + f_out * u_open;
+          m_d[a][bi] = f_out * d_open;
+        }
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Mass fluxes rho eps_f u A on every face, boundary faces included.
+
+void GasSolver::compute_mass_fluxes() {
+  const Grid& g = m_grid;
+  const double rho = m_settings.density;
+  for (int a = 0; a < 3; ++a) {
+    const std::size_t s = g.stride(a);
+    const double area = g.cell_volume() / g.spacing(a);
+    const Field& u = m_f.velocity(a);
+    const Field& eps = m_f.void_fraction;
+    Field& flux = m_mass_flux[a];
+    for_each_cell(g, [&](const Cell& c, std::size_t i) {
+      flux[i] = rho * 0.5 * (eps[i] + eps[i + s]) * u[i] * area;
+      if (c[a] == 1) flux[i - s] = rho * 0.5 * (eps[i - s] + eps[i]) * u[i - s] * area;
+    });
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Momentum (finite volume on the staggered control volume of component `axis`; Versteeg &
+// Malalasekera 2007, Secs. 5.6 and 6.3). Convection: upwind + deferred correction to central.
+
+void GasSolver::assemble_momentum(int a, double dt) {
+  const Grid& g = m_grid;
+  const GasSettings& set = m_settings;
+  const double rho = set.density, nu = set.viscosity / set.density;
+  const double vol = g.cell_volume();
+  const std::size_t sa = g.stride(a);
+  const Field& u = m_f.velocity(a);
+  const Field& u_old = m_old.velocity(a);
+  const Field& eps = m_f.void_fraction;
+  const Field& nut = m_f.nu_t;
+  const Field& p = m_f.p;
+  const Field& src = m_f.interphase_force[a];
+  const bool turbulent = set.turbulence == TurbulenceModel::k_epsilon;
+  const auto frame = set.frame_acceleration.at(m_time);
+  const double body = set.gravity[a] - frame[a];
+  const double alpha = set.relax_velocity;
+  const double gamma = set.central_blend;
+  SevenPointSystem& sys = m_momentum[a];
+  Field* nb[3][2] = {{&sys.a_w, &sys.a_e}, {&sys.a_s, &sys.a_n}, {&sys.a_b, &sys.a_t}};
+
+  for_each_cell(g, [&](const Cell& c, std::size_t i) {
+    for (int d = 0; d < 3; ++d) (*nb[d][0])[i] = (*nb[d][1])[i] = 0.0;
+    if (c[a] == g.cells[a]) {  // the boundary face on the max side: a fixed value
+      sys.a_p[i] = 1.0;
+      sys.b[i] = u[i];
+      return;
+    }
+    const double eps_f = 0.5 * (eps[i] + eps[i + sa]);
+    double a_p = 0.0, b = 0.0, net_out = 0.0, sum_nb = 0.0;
+    for (int d = 0; d < 3; ++d) {
+      const std::size_t sd = g.stride(d);
+      const double area = vol / g.spacing(d);
+      const double h = g.spacing(d);
+      const Field& flux = m_mass_flux[d];
+      // Outward mass fluxes through the plus and minus faces of the control volume.
+      double f_plus, f_minus, gam_plus, gam_minus;
+      if (d == a) {
+        f_plus = 0.5 * (flux[i] + flux[i + sa]);
+        f_minus = -0.5 * (flux[i - sa] + flux[i]);
+        gam_plus = rho * eps[i + sa] * (nu + nut[i + sa]);
+        gam_minus = rho * eps[i] * (nu + nut[i]);
+      } else {
+        f_plus = 0.5 * (flux[i] + flux[i + sa]);
+        f_minus = -0.5 * (flux[i - sd] + flux[i - sd + sa]);
+        auto edge = [&](std::size_t j) {  // eps (nu + nu_t) on the edge of 4 cells
+          return 0.25 *
+                 (eps[j] * (nu + nut[j]) + eps[j + sa] * (nu + nut[j + sa]) +
+                  eps[j + sd] * (nu + nut[j + sd]) + eps[j + sa + sd] * (nu + nut[j + sa + sd]));
+        };
+        gam_plus = rho * edge(i);
+        gam_minus = rho * edge(i - sd);
+      }
+      net_out += f_plus + f_minus;
+      for (int side = 0; side < 2; ++side) {
+        const double f_out = side == 1 ? f_plus : f_minus;
+        const double gam = side == 1 ? gam_plus : gam_minus;
+        const bool on_boundary = d != a && c[d] == (side == 1 ? g.cells[d] : 1);
+        if (!on_boundary) {
+          const std::size_t j = side == 1 ? i + sd : i - sd;
+          const double coeff = gam * area / h + std::max(-f_out, 0.0);
+          (*nb[d][side])[i] = coeff;
+          a_p += coeff;
+          sum_nb += coeff;
+          // Deferred correction: (central - upwind) face value, explicit.
+          const double upwind = f_out > 0.0 ? u[i] : u[j];
+          b -= gamma * f_out * (0.5 * (u[i] + u[j]) - upwind);
+          continue;
+        }
+        // A control-volume face on the box surface, across the two boundary faces under
+        // cells i and i + e_a: wall part (no-slip/moving: the wall value at h/2; slip: no
+        // stress), inlet part (value 0: normal inflow), outlet part (zero gradient).
+        const Face face = side == 1 ? max_face(d) : min_face(d);
+        const auto& o = m_bc.openings[static_cast<int>(face)];
+        const auto t = tangential_axes(face);
+        auto opening = [&](const std::vector<double>& v) {
+          const int ca = c[t[0]] - 1, cb = c[t[1]] - 1;
+          const int ea = t[0] == a ? 1 : 0, eb = t[1] == a ? 1 : 0;
+          return 0.5 * (v[o.at(ca, cb)] + v[o.at(ca + ea, cb + eb)]);
+        };
+        const double f_in = opening(o.inlet_fraction), f_outlet = opening(o.outlet_fraction);
+        const WallCondition& wall = m_bc.walls[static_cast<int>(face)];
+        const double f_wall = std::max(0.0, 1.0 - f_in - f_outlet);
+        const double f_stress = (wall.kind == WallKind::slip ? 0.0 : f_wall) + f_in;
+        const double u_wall = wall.kind == WallKind::moving ? wall.velocity[a] : 0.0;
+        double gam_wall = gam;
+        if (turbulent) {
+          const double k_p = 0.5 * (m_f.k[i] + m_f.k[i + sa]);
+          gam_wall = rho * eps_f * wall_viscosity(nu, k_p, 0.5 * h, set.k_eps);
+        }
+        const double d_wall = 2.0 * gam_wall * area / h;
+        const double coeff = f_stress * d_wall + std::max(-f_out, 0.0);
+        a_p += coeff;
+        b += (wall.kind == WallKind::moving ? f_wall : 0.0) * d_wall * u_wall;
+      }
+    }
+    a_p += net_out;
+    double a_time = 0.0;
+    if (dt > 0.0) {
+      a_time = rho * eps_f * vol / dt;
+      b += a_time * u_old[i];
+    }
+    a_p += a_time;
+    b += eps_f * (vol / g.spacing(a)) * (p[i] - p[i + sa]);  // -eps grad p
+    b += rho * eps_f * vol * body;                           // gravity and frame force
+    b += vol * 0.5 * (src[i] + src[i + sa]);                 // interphase force on the gas
+    // Under-relaxation (Patankar 1980, Sec. 4.6).
+    const double a_relaxed = a_p / alpha;
+    sys.a_p[i] = a_relaxed;
+    sys.b[i] = b + (a_relaxed - a_p) * u[i];
+    // SIMPLE: d = A / a_P. SIMPLEC (Van Doormaal & Raithby 1984) drops the neighbour
+    // corrections consistently, d = A / (a_P - sum a_nb), which allows relax_pressure = 1.
+    // Both converge to the same discrete solution; they differ only in the path there.
+    const double denominator =
+        set.simplec ? std::max(a_relaxed - sum_nb, 1e-3 * a_relaxed) : a_relaxed;
+    m_d[a][i] = eps_f * (vol / g.spacing(a)) / denominator;
+  });
+}
+
+// ---------------------------------------------------------------------------------------------
+// Pressure correction (SIMPLE): a_P p'_P = sum a_nb p'_nb + b, a_nb = rho eps_f A d, b the
+// mass imbalance of the predicted velocities. Returns the normalised continuity residual.
+
+double GasSolver::solve_pressure_correction(double dt, int& sweeps) {
+  const Grid& g = m_grid;
+  const double rho = m_settings.density;
+  const double vol = g.cell_volume();
+  SevenPointSystem& sys = m_pressure;
+  Field* nb[3][2] = {{&sys.a_w, &sys.a_e}, {&sys.a_s, &sys.a_n}, {&sys.a_b, &sys.a_t}};
+  const Field& eps = m_f.void_fraction;
+  const Field& eps_old = m_old.void_fraction;
+  for_each_cell(g, [&](const Cell& c, std::size_t i) {
+    double a_p = 0.0, imbalance = 0.0;
+    for (int d = 0; d < 3; ++d) {
+      const std::size_t sd = g.stride(d);
+      const double area = vol / g.spacing(d);
+      imbalance += m_mass_flux[d][i] - m_mass_flux[d][i - sd];
+      // Plus face i, minus face i - sd. Interior faces couple to the neighbour; boundary
+      // faces only where open to an outlet (p' = 0 outside, stored d of the open part).
+      const double plus = rho * 0.5 * (eps[i] + eps[i + sd]) * area * m_d[d][i];
+      const double minus = rho * 0.5 * (eps[i] + eps[i - sd]) * area * m_d[d][i - sd];
+      const bool plus_boundary = c[d] == g.cells[d], minus_boundary = c[d] == 1;
+      (*nb[d][1])[i] = plus_boundary ? 0.0 : plus;
+      (*nb[d][0])[i] = minus_boundary ? 0.0 : minus;
+      a_p += plus + minus;  // boundary faces: d is 0 on walls and inlets
+    }
+    if (dt > 0.0) imbalance += rho * (eps[i] - eps_old[i]) * vol / dt;
+    sys.a_p[i] = a_p > 0.0 ? a_p : 1.0;
+    sys.b[i] = -imbalance;
+  });
+  // Boundary faces carry d only on outlets: clear it on the others so that stale values
+  // (a boundary momentum node never gets a d) cannot couple walls.
+  std::fill(m_p_correction.begin(), m_p_correction.end(), 0.0);
+  const SorResult r = solve_red_black_sor(g, sys, m_p_correction, m_settings.pressure_sor);
+  sweeps = r.iterations;
+  const double continuity =
+      sum_over_cells(g, [&](const Cell&, std::size_t i) { return std::abs(sys.b[i]); }) /
+      m_reference_mass_flow;
+
+  // Correct velocities on interior faces and on the open part of outlets, then pressure.
+  const double alpha_p = m_settings.relax_pressure;
+  Field& pc = m_p_correction;
+  for (int a = 0; a < 3; ++a) {
+    Field& u = m_f.velocity(a);
+    const std::size_t sa = g.stride(a);
+    for_each_cell(g, [&](const Cell& c, std::size_t i) {
+      if (c[a] < g.cells[a]) {
+        u[i] += m_d[a][i] * (pc[i] - pc[i + sa]);
+      } else if (m_d[a][i] > 0.0) {
+        u[i] += m_d[a][i] * pc[i];  // max-side outlet: p' = 0 outside
+      }
+      if (c[a] == 1 && m_d[a][i - sa] > 0.0) u[i - sa] -= m_d[a][i - sa] * pc[i];
+    });
+  }
+  if (!m_has_outlet) {
+    // Closed box: pressure is defined up to a constant; keep the correction's mean at zero.
+    const double mean = sum_over_cells(g, [&](const Cell&, std::size_t i) { return pc[i]; }) /
+                        static_cast<double>(g.interior_cells());
+    for_each_cell(g, [&](const Cell&, std::size_t i) { pc[i] -= mean; });
+  }
+  for_each_cell(g, [&](const Cell&, std::size_t i) { m_f.p[i] += alpha_p * pc[i]; });
+  return continuity;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+void GasSolver::update_eddy_viscosity() {
+  if (m_settings.turbulence != TurbulenceModel::k_epsilon) {
+    std::fill(m_f.nu_t.begin(), m_f.nu_t.end(), 0.0);
+    return;
+  }
+  const double c_mu = m_settings.k_eps.c_mu;
+  for_each_cell(m_grid, [&](const Cell&, std::size_t i) {
+    m_f.nu_t[i] = c_mu * m_f.k[i] * m_f.k[i] / m_f.epsilon[i];
+  });
+}
+
+StepReport GasSolver::outer_iteration(double dt) {
+  StepReport rep;
+  Residuals& res = rep.residuals;
+  compute_mass_fluxes();
+  for (int a = 0; a < 3; ++a) {
+    assemble_momentum(a, dt);
+    SevenPointSystem& sys = m_momentum[a];
+    Field& u = m_f.velocity(a);
+    // Normalised momentum residual before the solve (Fluent-style scaled residual).
+    const double r = sum_over_cells(m_grid, [&](const Cell&, std::size_t i) {
+      return std::abs(sys.b[i] + sys.a_e[i] * u[i + 1] + sys.a_w[i] * u[i - 1] +
+                      sys.a_n[i] * u[i + m_grid.stride(1)] + sys.a_s[i] * u[i - m_grid.stride(1)] +
+                      sys.a_t[i] * u[i + m_grid.stride(2)] + sys.a_b[i] * u[i - m_grid.stride(2)] -
+                      sys.a_p[i] * u[i]);
+    });
+    const double scale = sum_over_cells(
+        m_grid, [&](const Cell&, std::size_t i) { return std::abs(sys.a_p[i] * u[i]); });
+    res.momentum[a] = scale > 0.0 ? r / scale : 0.0;
+    solve_red_black_sor(m_grid, sys, u, m_settings.momentum_sor);
+  }
+  update_outlet_velocities();
+  compute_mass_fluxes();
+  res.continuity = solve_pressure_correction(dt, res.pressure_sweeps);
+  update_ghosts();
+  if (m_settings.turbulence == TurbulenceModel::k_epsilon) {
+    compute_mass_fluxes();
+    solve_k_epsilon(*this, dt, res.k, res.epsilon);
+    update_eddy_viscosity();
+    update_ghosts();
+  }
+  rep.converged =
+      res.max(m_settings.turbulence == TurbulenceModel::k_epsilon) < m_settings.tolerance;
+  m_last = res;
+  return rep;
+}
+
+StepReport GasSolver::step(double dt) {
+  m_old = m_f;
+  StepReport rep;
+  for (int it = 1; it <= m_settings.max_outer_iterations; ++it) {
+    rep = outer_iteration(dt);
+    rep.outer_iterations = it;
+    if (rep.converged) break;
+  }
+  m_time += dt;
+  ++m_steps;
+  check_finite();
+  return rep;
+}
+
+StepReport GasSolver::iterate_steady() {
+  StepReport rep = outer_iteration(0.0);
+  rep.outer_iterations = 1;
+  ++m_steps;
+  check_finite();
+  return rep;
+}
+
+void GasSolver::check_finite() const {
+  const Grid& g = m_grid;
+  const std::pair<const char*, const Field*> fields[] = {
+      {"u", &m_f.u},      {"v", &m_f.v}, {"w", &m_f.w},
+      {"p", &m_f.p},      {"k", &m_f.k}, {"epsilon", &m_f.epsilon},
+      {"nu_t", &m_f.nu_t}};
+  for (const auto& [name, field] : fields)
+    for (int k = 1; k <= g.nz(); ++k)
+      for (int j = 1; j <= g.ny(); ++j)
+        for (int i = 1; i <= g.nx(); ++i)
+          if (!std::isfinite((*field)[g.index(i, j, k)]))
+            throw GasNotConverged(fmt::format(
+                "gas field '{}' is not finite in cell ({}, {}, {}) at step {} (t = {:.6g} s); "
+                "reduce the time step or the under-relaxation factors",
+                name, i, j, k, m_steps, m_time));
+}
+
+double GasSolver::patch_outflow(std::size_t patch) const {
+  const Grid& g = m_grid;
+  const Patch& p = m_bc.patches.at(patch);
+  const PatchFaces& pf = m_bc.patch_faces.at(patch);
+  const int a = face_axis(p.face);
+  const auto t = tangential_axes(p.face);
+  const double area = g.spacing(t[0]) * g.spacing(t[1]);
+  const double out = face_is_max(p.face) ? 1.0 : -1.0;
+  const Field& u = m_f.velocity(a);
+  const auto& o = m_bc.openings[static_cast<int>(p.face)];
+  double q = 0.0;
+  for (std::size_t n = 0; n < pf.fraction.size(); ++n) {
+    Cell c{};
+    c[a] = face_is_max(p.face) ? g.cells[a] : 0;
+    c[t[0]] = pf.a[n] + 1;
+    c[t[1]] = pf.b[n] + 1;
+    const std::size_t at = o.at(pf.a[n], pf.b[n]);
+    // A boundary face's velocity is the area average over its covered parts: split it.
+    const double face_u = u[g.index(c[0], c[1], c[2])];
+    if (p.kind == PatchKind::inlet) {
+      q -= pf.fraction[n] * p.speed * area;
+    } else {
+      const double f_out = o.outlet_fraction[at];
+      const double open_u = (out * face_u + o.inflow_velocity[at]) / f_out;  // per open area
+      q += pf.fraction[n] * open_u * area;
+    }
+  }
+  return q;
+}
+
+double GasSolver::max_cell_divergence() const {
+  const Grid& g = m_grid;
+  double worst = 0.0;
+  for (int k = 1; k <= g.nz(); ++k)
+    for (int j = 1; j <= g.ny(); ++j)
+      for (int i = 1; i <= g.nx(); ++i) {
+        const std::size_t c = g.index(i, j, k);
+        double div = 0.0;
+        for (int d = 0; d < 3; ++d) {
+          const std::size_t s = g.stride(d);
+          const Field& u = m_f.velocity(d);
+          const Field& e = m_f.void_fraction;
+          const double area = g.cell_volume() / g.spacing(d);
+          div += (0.5 * (e[c] + e[c + s]) * u[c] - 0.5 * (e[c] + e[c - s]) * u[c - s]) * area;
+        }
+        worst = std::max(worst, std::abs(div));
+      }
+  return worst * m_settings.density / m_reference_mass_flow;
+}
+
+}  // namespace pollen::gas

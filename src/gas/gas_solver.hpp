@@ -1,0 +1,121 @@
+#pragma once
+// The gas solver: transient (implicit Euler) or steady volume-averaged incompressible
+// Navier-Stokes on the MAC grid (paper Eqs. 3-4, volume-averaged after Anderson & Jackson 1967):
+//   d(eps rho)/dt + div(eps rho u) = 0
+//   d(eps rho u)/dt + div(eps rho u u) = -eps grad p + div(eps (mu + mu_e) grad u)
+//                                       + eps rho (g - a_frame) + f_interphase
+// coupled by SIMPLE (Patankar & Spalding 1972) with the pressure correction solved by red-black
+// SOR; k-epsilon (Launder & Spalding 1974) with standard wall functions for mu_e.
+// Neglected: the transposed part of the viscous stress, div(eps mu_e (grad u)^T), which
+// vanishes for uniform viscosity and void fraction.
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "src/gas/boundaries.hpp"
+#include "src/gas/fields.hpp"
+#include "src/gas/gas_settings.hpp"
+#include "src/gas/pressure_solver.hpp"
+
+namespace pollen::gas {
+
+struct Residuals {
+  double continuity = 0.0;           // sum |mass imbalance| / reference mass flow
+  std::array<double, 3> momentum{};  // sum |r| / sum |a_p u| per component
+  double k = 0.0, epsilon = 0.0;
+  int pressure_sweeps = 0;
+  double max(bool with_turbulence) const;
+};
+
+struct StepReport {
+  int outer_iterations = 0;
+  bool converged = false;
+  Residuals residuals;
+};
+
+class GasNotConverged : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class GasSolver {
+ public:
+  GasSolver(const Grid& grid, const GasSettings& settings, Boundaries boundaries);
+
+  const Grid& grid() const { return m_grid; }
+  const GasSettings& settings() const { return m_settings; }
+  const Boundaries& boundaries() const { return m_bc; }
+  GasFields& fields() { return m_f; }
+  const GasFields& fields() const { return m_f; }
+  double time() const { return m_time; }
+  std::int64_t steps() const { return m_steps; }
+
+  /// One implicit time step of size dt: SIMPLE outer iterations until every residual is
+  /// below the tolerance (or max_outer_iterations). Throws GasNotConverged naming the field,
+  /// cell and step if a field turns non-finite.
+  StepReport step(double dt);
+
+  /// One steady SIMPLE iteration (no time term).
+  StepReport iterate_steady();
+
+  /// Iterates steady SIMPLE until the residuals fall below the tolerance; false if
+  /// max_iterations pass first. `progress` (may be null) is called every `every` iterations.
+  template <class Progress>
+  bool solve_steady(int max_iterations, int every, Progress&& progress);
+
+  /// Volume flow rate through a patch, positive out of the box [m^3/s].
+  double patch_outflow(std::size_t patch) const;
+  /// Largest |div(eps u)| * V / reference flow over the cells (after a converged step).
+  double max_cell_divergence() const;
+  /// Reference mass flow [kg/s] that normalises the continuity residual.
+  double reference_mass_flow() const { return m_reference_mass_flow; }
+
+  /// Sets the fixed boundary velocities, ghost cells and inlet turbulence from the
+  /// boundary conditions (done by the constructor; again after editing fields by hand).
+  void apply_boundaries();
+
+  /// Throws GasNotConverged if any field is non-finite (names field, cell, step).
+  void check_finite() const;
+
+ private:
+  StepReport outer_iteration(double dt);
+  void compute_mass_fluxes();
+  void assemble_momentum(int axis, double dt);
+  void update_outlet_velocities();
+  double solve_pressure_correction(double dt, int& sweeps);
+  void update_ghosts();
+  void update_eddy_viscosity();
+
+  Grid m_grid;
+  GasSettings m_settings;
+  Boundaries m_bc;
+  GasFields m_f;
+  GasFields m_old;                   // the previous time step's fields (transient)
+  std::array<Field, 3> m_mass_flux;  // rho eps u A on every face [kg/s]
+  std::array<SevenPointSystem, 3> m_momentum;
+  std::array<Field, 3> m_d;  // SIMPLE d = eps A / a_p per face
+  SevenPointSystem m_pressure;
+  Field m_p_correction;
+  SevenPointSystem m_scalar;  // k and epsilon transport
+  Field m_wall_distance;      // y of the wall-adjacent cell centres (0 elsewhere)
+  double m_time = 0.0;
+  std::int64_t m_steps = 0;
+  double m_reference_mass_flow = 1.0;
+  bool m_has_outlet = false;
+  Residuals m_last;
+
+  friend void solve_k_epsilon(GasSolver& solver, double dt, double& residual_k,
+                              double& residual_epsilon);
+};
+
+template <class Progress>
+bool GasSolver::solve_steady(int max_iterations, int every, Progress&& progress) {
+  for (int it = 1; it <= max_iterations; ++it) {
+    const StepReport r = iterate_steady();
+    if (every > 0 && (it % every == 0 || r.converged)) progress(it, r);
+    if (r.converged) return true;
+  }
+  return false;
+}
+
+}  // namespace pollen::gas

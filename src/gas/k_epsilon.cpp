@@ -1,0 +1,197 @@
+#include "src/gas/k_epsilon.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "src/gas/cell_loops.hpp"
+#include "src/gas/gas_solver.hpp"
+#include "src/gas/wall_function.hpp"
+
+namespace pollen::gas {
+
+namespace {
+
+constexpr double kFloorK = 1e-14;        // [m^2/s^2]
+constexpr double kFloorEpsilon = 1e-16;  // [m^2/s^3]
+
+// Wall parts of the six faces around a cell: for each face direction (d, side), the fraction
+// of the cell's boundary face that is no-slip or moving wall (0 for interior faces).
+struct WallShare {
+  std::array<double, 6> fraction{};
+  double total() const {
+    double s = 0.0;
+    for (double f : fraction) s += f;
+    return s;
+  }
+};
+
+WallShare wall_share(const Grid& g, const Boundaries& bc, const Cell& c) {
+  WallShare w;
+  for (int d = 0; d < 3; ++d)
+    for (int side = 0; side < 2; ++side) {
+      if (c[d] != (side == 1 ? g.cells[d] : 1)) continue;
+      const Face face = side == 1 ? max_face(d) : min_face(d);
+      if (bc.walls[static_cast<int>(face)].kind == WallKind::slip) continue;
+      const auto t = tangential_axes(face);
+      const auto& o = bc.openings[static_cast<int>(face)];
+      const std::size_t at = o.at(c[t[0]] - 1, c[t[1]] - 1);
+      w.fraction[2 * d + side] = std::max(0.0, 1.0 - o.inlet_fraction[at] - o.outlet_fraction[at]);
+    }
+  return w;
+}
+
+}  // namespace
+
+void solve_k_epsilon(GasSolver& s, double dt, double& residual_k, double& residual_epsilon) {
+  const Grid& g = s.m_grid;
+  const GasSettings& set = s.m_settings;
+  const KEpsilonConstants& c = set.k_eps;
+  const double rho = set.density, nu = set.viscosity / set.density;
+  const double vol = g.cell_volume();
+  GasFields& f = s.m_f;
+  const GasFields& old = s.m_old;
+  const Boundaries& bc = s.m_bc;
+  SevenPointSystem& sys = s.m_scalar;
+  Field* nb[3][2] = {{&sys.a_w, &sys.a_e}, {&sys.a_s, &sys.a_n}, {&sys.a_b, &sys.a_t}};
+  const double alpha = set.relax_turbulence;
+
+  // Production P_k / rho = nu_t 2 S:S at cell centres; in wall cells the wall-function
+  // production tau_w dU/dy / rho (log law: dU/dy = u_tau / (kappa y)).
+  Field production = make_field(g);
+  Field wall_eps = make_field(g, -1.0);  // fixed epsilon of wall cells (-1: not a wall cell)
+  const std::size_t sx = g.stride(0), sy = g.stride(1), sz = g.stride(2);
+  const double h[3] = {g.dx(), g.dy(), g.dz()};
+  for_each_cell(g, [&](const Cell& cell, std::size_t i) {
+    // Velocity at the centres of this cell and its neighbours.
+    auto centre = [&](int a, std::size_t j) {
+      const Field& u = f.velocity(a);
+      return 0.5 * (u[j] + u[j - g.stride(a)]);
+    };
+    double grad[3][3];  // grad[a][d] = d u_a / d x_d
+    for (int a = 0; a < 3; ++a)
+      for (int d = 0; d < 3; ++d) {
+        const Field& u = f.velocity(a);
+        const std::size_t sd = g.stride(d);
+        grad[a][d] = a == d ? (u[i] - u[i - sd]) / h[d]
+                            : (centre(a, i + sd) - centre(a, i - sd)) / (2.0 * h[d]);
+      }
+    double s2 = 0.0;  // 2 S:S
+    for (int a = 0; a < 3; ++a)
+      for (int d = 0; d < 3; ++d) {
+        const double sym = 0.5 * (grad[a][d] + grad[d][a]);
+        s2 += 2.0 * sym * sym;
+      }
+    production[i] = f.nu_t[i] * s2;
+    const WallShare w = wall_share(g, bc, cell);
+    const double share = w.total();
+    if (share <= 0.0) return;
+    // Wall cell: average over its wall faces (weighted by wall fraction) of the wall-function
+    // production and epsilon, blended with the resolved values by the wall share.
+    double p_wall = 0.0, e_wall = 0.0;
+    const double k = std::max(f.k[i], kFloorK);
+    for (int d = 0; d < 3; ++d)
+      for (int side = 0; side < 2; ++side) {
+        const double fw = w.fraction[2 * d + side];
+        if (fw <= 0.0) continue;
+        const double y = 0.5 * h[d];
+        double u_t2 = 0.0;  // tangential speed squared, relative to the wall
+        const Face face = side == 1 ? max_face(d) : min_face(d);
+        const WallCondition& wall = bc.walls[static_cast<int>(face)];
+        for (int a = 0; a < 3; ++a) {
+          if (a == d) continue;
+          const double rel =
+              centre(a, i) - (wall.kind == WallKind::moving ? wall.velocity[a] : 0.0);
+          u_t2 += rel * rel;
+        }
+        const double nu_w = wall_viscosity(nu, k, y, c);
+        const double tau_over_rho = nu_w * std::sqrt(u_t2) / y;
+        const double u_tau = std::pow(c.c_mu, 0.25) * std::sqrt(k);
+        p_wall += fw * tau_over_rho * u_tau / (c.kappa * y);
+        e_wall += fw * wall_epsilon(k, y, c);
+      }
+    const double wsum = share;
+    const double blend = std::min(1.0, share);
+    production[i] = (1.0 - blend) * production[i] + blend * p_wall / wsum;
+    wall_eps[i] = e_wall / wsum;
+  });
+
+  // Assemble and solve one cell-centred transport equation for phi (k or epsilon).
+  auto transport = [&](Field& phi, const Field& phi_old, double sigma, bool is_k) {
+    for_each_cell(g, [&](const Cell& cell, std::size_t i) {
+      const double eps_g = f.void_fraction[i];
+      if (!is_k && wall_eps[i] >= 0.0) {  // wall function: epsilon fixed
+        for (int d = 0; d < 3; ++d) (*nb[d][0])[i] = (*nb[d][1])[i] = 0.0;
+        sys.a_p[i] = 1.0;
+        sys.b[i] = wall_eps[i];
+        return;
+      }
+      double a_p = 0.0, b = 0.0, net_out = 0.0;
+      for (int d = 0; d < 3; ++d) {
+        const std::size_t sd = g.stride(d);
+        const double area = vol / h[d];
+        const Field& flux = s.m_mass_flux[d];
+        for (int side = 0; side < 2; ++side) {
+          const std::size_t j = side == 1 ? i + sd : i - sd;
+          const double f_out = side == 1 ? flux[i] : -flux[i - sd];
+          net_out += f_out;
+          const double gam =
+              rho * 0.5 *
+              (eps_g * (nu + f.nu_t[i] / sigma) + f.void_fraction[j] * (nu + f.nu_t[j] / sigma));
+          const bool boundary = cell[d] == (side == 1 ? g.cells[d] : 1);
+          if (!boundary) {
+            const double coeff = gam * area / h[d] + std::max(-f_out, 0.0);
+            (*nb[d][side])[i] = coeff;
+            a_p += coeff;
+            continue;
+          }
+          (*nb[d][side])[i] = 0.0;
+          // Boundary: inlet part has a fixed value (diffusion over h/2 and the inflow);
+          // walls and outlets zero gradient (an outflow leaves with the cell value).
+          const Face face = side == 1 ? max_face(d) : min_face(d);
+          const auto t = tangential_axes(face);
+          const auto& o = bc.openings[static_cast<int>(face)];
+          const std::size_t at = o.at(cell[t[0]] - 1, cell[t[1]] - 1);
+          const double f_in = o.inlet_fraction[at];
+          if (f_in > 0.0) {
+            const double value = (is_k ? o.inlet_k[at] : o.inlet_epsilon[at]) / f_in;
+            const double coeff = f_in * 2.0 * gam * area / h[d] + std::max(-f_out, 0.0);
+            a_p += coeff;
+            b += coeff * value;
+          }
+        }
+      }
+      a_p += net_out;
+      const double k = std::max(f.k[i], kFloorK), e = std::max(f.epsilon[i], kFloorEpsilon);
+      if (is_k) {
+        b += eps_g * rho * production[i] * vol;
+        a_p += eps_g * rho * e / k * vol;  // -rho epsilon = -(rho e / k) k, implicit in k
+      } else {
+        b += eps_g * rho * c.c_eps1 * e / k * production[i] * vol;
+        a_p += eps_g * rho * c.c_eps2 * e / k * vol;  // -C2 rho e^2 / k, implicit in e
+      }
+      if (dt > 0.0) {
+        const double a_time = rho * eps_g * vol / dt;
+        a_p += a_time;
+        b += a_time * phi_old[i];
+      }
+      const double a_relaxed = a_p / alpha;
+      sys.a_p[i] = a_relaxed;
+      sys.b[i] = b + (a_relaxed - a_p) * phi[i];
+    });
+    const double r = sum_over_cells(g, [&](const Cell&, std::size_t i) {
+      return std::abs(sys.b[i] + sys.a_e[i] * phi[i + sx] + sys.a_w[i] * phi[i - sx] +
+                      sys.a_n[i] * phi[i + sy] + sys.a_s[i] * phi[i - sy] +
+                      sys.a_t[i] * phi[i + sz] + sys.a_b[i] * phi[i - sz] - sys.a_p[i] * phi[i]);
+    });
+    const double scale = sum_over_cells(
+        g, [&](const Cell&, std::size_t i) { return std::abs(sys.a_p[i] * phi[i]); });
+    solve_red_black_sor(g, sys, phi, set.momentum_sor);
+    const double floor = is_k ? kFloorK : kFloorEpsilon;
+    for_each_cell(g, [&](const Cell&, std::size_t i) { phi[i] = std::max(phi[i], floor); });
+    return scale > 0.0 ? r / scale : 0.0;
+  };
+  residual_k = transport(f.k, old.k, c.sigma_k, true);
+  residual_epsilon = transport(f.epsilon, old.epsilon, c.sigma_eps, false);
+}
+
+}  // namespace pollen::gas

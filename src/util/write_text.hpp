@@ -1,0 +1,9 @@
+#pragma once
+#include <filesystem>
+#include <string>
+
+namespace pollen {
+/// Writes `text` to path + ".tmp" and renames it: a crash never leaves half a file under the
+/// final name.
+void write_text(const std::filesystem::path& path, const std::string& text);
+}  // namespace pollen
