@@ -41,6 +41,11 @@ namespace {
 constexpr int kRed = 0;    // (i + j + k) even
 constexpr int kBlack = 1;  // (i + j + k) odd
 
+// A row (j, k); loops step it instead of dividing the row number by ny for every row.
+struct Row {
+  std::size_t j, k;
+};
+
 struct RowSpace {
   std::size_t nx, ny, rows, lag, sy, sz;
   explicit RowSpace(const Grid& g)
@@ -50,9 +55,15 @@ struct RowSpace {
         lag(g.nz() > 1 ? std::size_t(g.ny()) : 1),
         sy(g.stride(1)),
         sz(g.stride(2)) {}
-  // Offset of (i = 0, j, k) of row r in the padded layout.
-  std::size_t base(std::size_t r) const { return (r % ny + 1) * sy + (r / ny + 1) * sz; }
-  std::size_t parity(std::size_t r) const { return (r % ny + 1 + r / ny + 1) % 2; }
+  Row row(std::size_t r) const { return {r % ny + 1, r / ny + 1}; }
+  void step(Row& row) const {
+    if (++row.j > ny) {
+      row.j = 1;
+      ++row.k;
+    }
+  }
+  // Offset of (i = 0, j, k) in the padded layout.
+  std::size_t base(const Row& row) const { return row.j * sy + row.k * sz; }
 };
 
 SevenPointRow row_of(const SevenPointSystem& s, std::size_t base) {
@@ -60,12 +71,19 @@ SevenPointRow row_of(const SevenPointSystem& s, std::size_t base) {
           s.a_s.data() + base, s.a_t.data() + base, s.a_b.data() + base, s.b.data() + base};
 }
 
-void relax(const RowSpace& rs, const SevenPointSystem& s, double* x, std::size_t r, int colour,
+void relax(const RowSpace& rs, const SevenPointSystem& s, double* x, const Row& row, int colour,
            double omega) {
-  const std::size_t base = rs.base(r);
+  const std::size_t base = rs.base(row);
   // Smallest i >= 1 with (i + j + k) % 2 == colour.
-  const std::size_t first = (1 + rs.parity(r)) % 2 == std::size_t(colour) ? 1 : 2;
+  const std::size_t first = (1 + row.j + row.k) % 2 == std::size_t(colour) ? 1 : 2;
   sor_row(row_of(s, base), x + base, rs.nx, rs.sy, rs.sz, first, omega);
+}
+
+// Relaxes one colour on rows [r_begin, r_end).
+void relax_range(const RowSpace& rs, const SevenPointSystem& s, double* x, std::size_t r_begin,
+                 std::size_t r_end, int colour, double omega) {
+  Row row = rs.row(r_begin);
+  for (std::size_t r = r_begin; r < r_end; ++r, rs.step(row)) relax(rs, s, x, row, colour, omega);
 }
 
 // Blocks: one per thread that may run (performance only; results do not depend on it), each
@@ -88,9 +106,13 @@ void iterate_once(const RowSpace& rs, const SevenPointSystem& s, double* x, doub
   pollen::parallel_for(Range(0, blocks, 1), [&](const Range& br) {
     for (std::size_t b = br.begin(); b != br.end(); ++b) {
       const auto [r0, r1] = block(b);
-      for (std::size_t r = r0; r < r1; ++r) {
-        relax(rs, s, x, r, kRed, omega);
-        if (r >= r0 + 2 * L) relax(rs, s, x, r - L, kBlack, omega);  // q = r - L >= r0 + L
+      Row red = rs.row(r0), black = rs.row(r0 + L);  // black: q = r - L, used from r0 + 2 L
+      for (std::size_t r = r0; r < r1; ++r, rs.step(red)) {
+        relax(rs, s, x, red, kRed, omega);
+        if (r >= r0 + 2 * L) {
+          relax(rs, s, x, black, kBlack, omega);
+          rs.step(black);
+        }
       }
     }
   });
@@ -99,9 +121,8 @@ void iterate_once(const RowSpace& rs, const SevenPointSystem& s, double* x, doub
     for (std::size_t b = br.begin(); b != br.end(); ++b) {
       const auto [r0, r1] = block(b);
       const std::size_t low_end = std::min(r0 + L, r1);
-      for (std::size_t r = r0; r < low_end; ++r) relax(rs, s, x, r, kBlack, omega);
-      for (std::size_t r = std::max(r1 >= L ? r1 - L : 0, low_end); r < r1; ++r)
-        relax(rs, s, x, r, kBlack, omega);
+      relax_range(rs, s, x, r0, low_end, kBlack, omega);
+      relax_range(rs, s, x, std::max(r1 >= L ? r1 - L : 0, low_end), r1, kBlack, omega);
     }
   });
 }
@@ -111,8 +132,9 @@ double residual_with(const RowSpace& rs, const SevenPointSystem& s, const double
   per_row.assign(rs.rows, 0.0);
   using Range = tbb::blocked_range<std::size_t>;
   pollen::parallel_for(Range(0, rs.rows, 16), [&](const Range& rr) {
-    for (std::size_t r = rr.begin(); r != rr.end(); ++r) {
-      const std::size_t base = rs.base(r);
+    Row row = rs.row(rr.begin());
+    for (std::size_t r = rr.begin(); r != rr.end(); ++r, rs.step(row)) {
+      const std::size_t base = rs.base(row);
       per_row[r] = residual_row_l1(row_of(s, base), x + base, rs.nx, rs.sy, rs.sz);
     }
   });
