@@ -31,8 +31,10 @@
 // not depend on whether it fell in the body or the tail (no FMA contraction: -ffp-contract=off).
 #include <immintrin.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <type_traits>
 
 #include "kernels/simd/ops.hpp"
@@ -120,22 +122,41 @@ inline simd::Batch load_batch(const double* p) {
 
 }  // namespace detail
 
+namespace detail {
+/// Scalar SOR update of the cells i in [begin, end) with the parity of `first`.
+inline void sor_cells(const SevenPointRow& r, double* x, std::size_t begin, std::size_t end,
+                      std::size_t sy, std::size_t sz, std::size_t first, double omega) {
+  const double keep = 1.0 - omega;
+  for (std::size_t i = begin + (begin + first) % 2; i < end; i += 2) {
+    const double gs =
+        neighbour_sum<double>(r, x, i, sy, sz, x[i + 1], x[i - 1], load_scalar, load_scalar) /
+        r.a_p[i];
+    x[i] = keep * x[i] + omega * gs;
+  }
+}
+}  // namespace detail
+
 /// One SOR update of the cells of one colour in one row.
 ///   in:  r (coefficients and source of the row), nx, sy, sz (strides of the N and T rows),
 ///        first (1 or 2: the smallest i in [1, nx] of the colour), omega
 ///   in/out: x (the row of the unknown at i = 0; neighbouring rows are read)
+/// r is taken by value: the row pointers then live in registers; through a reference the
+/// compiler must reload them after every store to x, which might alias them (1.7x slower).
 inline void sor_row(const SevenPointRow r, double* x, std::size_t nx, std::size_t sy,
                     std::size_t sz, std::size_t first, double omega) {
-  // r is taken by value: the row pointers then live in registers; through a reference the
-  // compiler must reload them after every store to x, which might alias them.
-  const double keep = 1.0 - omega;
   std::size_t i = 1;
 #if defined(POLLEN_SOR_VECTOR)
   using B = simd::Batch;
   constexpr std::size_t W = simd::kWidth;
-  const B omega_v(omega), keep_v(keep);
-  // Vectors start at i = 1; W is even, so the colour sits in the same lanes of every vector.
-  const detail::LaneMask mask = detail::alternate_lanes(first - 1);
+  const B omega_v(omega), keep_v(1.0 - omega);
+  // Vectors start where x + i is aligned to the vector size (the coefficient arrays, allocated
+  // alike, usually are too): a few scalar cells first. Unaligned vectors straddle cache lines
+  // and were 5-8 % slower on the paper grid.
+  const std::size_t misalign = reinterpret_cast<std::uintptr_t>(x + 1) / sizeof(double) % W;
+  i = std::min<std::size_t>(1 + (W - misalign) % W, nx + 1);
+  detail::sor_cells(r, x, 1, i, sy, sz, first, omega);
+  // W is even, so the colour sits in the same lanes of every vector of the row.
+  const detail::LaneMask mask = detail::alternate_lanes((i + first) % 2);
   const auto far = [&](const double* p) { return detail::load_lanes(p, mask); };
   // E and W come from registers (the vectors before and after), not from loads at i + 1 and
   // i - 1: those would overlap the masked store of the vector just written, and a load that
@@ -144,8 +165,8 @@ inline void sor_row(const SevenPointRow r, double* x, std::size_t nx, std::size_
   // so the values loaded before the stores are the right ones. Lanes that lie outside the row
   // (before the ghost at 0, after the one at nx + 1) are broadcast instead of loaded: they
   // belong to rows that other tasks write.
-  B prev(x[0]);
-  B cur = nx >= W ? B::load_unaligned(x + i) : B(0.0);
+  B prev(x[i - 1]);
+  B cur = i + W <= nx + 1 ? B::load_unaligned(x + i) : B(0.0);
   for (; i + W <= nx + 1; i += W) {
     const B next = i + 2 * W <= nx + 2 ? B::load_unaligned(x + i + W) : B(x[i + W]);
     const B gs = detail::neighbour_sum<B>(r, x, i, sy, sz, detail::east_of(cur, next),
@@ -156,14 +177,8 @@ inline void sor_row(const SevenPointRow r, double* x, std::size_t nx, std::size_
     cur = next;
   }
 #endif
-  // Scalar tail (or the whole row): the remaining cells with the parity of `first`.
-  i += (i + first) % 2;
-  for (; i <= nx; i += 2) {
-    const double gs = detail::neighbour_sum<double>(r, x, i, sy, sz, x[i + 1], x[i - 1],
-                                                    detail::load_scalar, detail::load_scalar) /
-                      r.a_p[i];
-    x[i] = keep * x[i] + omega * gs;
-  }
+  // Scalar tail (or the whole row without AVX).
+  detail::sor_cells(r, x, i, nx + 1, sy, sz, first, omega);
 }
 
 /// L1 norm of the residual, sum over i in [1, nx] of |b + sum_nb a_nb x_nb - a_P x_P|, of one
