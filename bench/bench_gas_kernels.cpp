@@ -1,13 +1,17 @@
 // Google Benchmarks of the gas solver's red-black SOR (src/gas/pressure_solver.hpp), with
 // cell_updates/s and bytes/cell_update, on the paper grid (50 x 20 x 20), a 2-D 128 x 128 x 1
-// and a 128^3 grid, beside:
-//   - a copy kernel, the memory-bandwidth roof, measured in the same binary;
-//   - the unfused order (a full red sweep, then a full black sweep, rows in parallel) with the
-//     same row kernel, to show what walking the rows once per iteration gains;
-//   - the textbook scalar loop (serial, a parity test per cell), the baseline;
-//   - the residual evaluation that the solver runs every `check_every` iterations.
+// and a 128^3 grid:
+//   - BM_Sor: the solver's iteration (colour-packed coefficients, fused red/black row walk);
+//   - BM_SorUnpacked: the same driver on the padded arrays (whole mixed vectors, sor_row);
+//   - BM_SorUnfused: sor_row in the plain order, a full red sweep then a full black sweep;
+//   - BM_SorTextbookSerial: the textbook scalar loop (serial, a parity test per cell);
+//   - BM_SorRepack: packing the coefficients again (once per solve);
+//   - BM_Residual: the L1 residual the solver evaluates every `check_every` iterations;
+//   - BM_CopyRoof: a copy kernel, the memory-bandwidth roof, in the same binary.
 // Bytes per cell update: the 8 coefficient and source doubles read, x read and written once:
-// 80 B. This is the floor; the unfused order streams the coefficients twice per iteration.
+// 80 B, the floor (no write-allocate: x is read anyway). Unpacked sweeps touch every cache line
+// of the coefficients in both colours' sweeps, so they move more than this unless the lines
+// survive in cache between the two.
 #include <benchmark/benchmark.h>
 #include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
@@ -88,14 +92,33 @@ void BM_CopyRoof(benchmark::State& st) {
       benchmark::Counter(16.0 * double(n) * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
 }
 
-// One SOR iteration (red + black) per benchmark iteration, the solver's fused driver.
-void BM_Sor(benchmark::State& st) {
+// One SOR iteration (red + black) per benchmark iteration, prepared once.
+void sor_prepared(benchmark::State& st, bool pack) {
   Case c = make_case(st);
+  const RedBlackSor sor(c.grid, c.system, pack);
   for (auto _ : st) {
-    sor_iterate(c.grid, c.system, c.x, kOmega, 1);
+    sor.iterate(c.x, kOmega, 1);
     benchmark::ClobberMemory();
   }
   set_rate(st, c.grid, kSorBytes);
+}
+void BM_Sor(benchmark::State& st) {
+  sor_prepared(st, true);
+}
+void BM_SorUnpacked(benchmark::State& st) {
+  sor_prepared(st, false);
+}
+
+// Repacking into the solver's storage (what a solve after a new assembly costs; the first
+// packing also touches fresh memory).
+void BM_SorRepack(benchmark::State& st) {
+  Case c = make_case(st);
+  RedBlackSor sor(c.grid, c.system, true);
+  for (auto _ : st) {
+    sor.repack();
+    benchmark::ClobberMemory();
+  }
+  set_rate(st, c.grid, 8 * 8 * 2);  // 8 arrays read, 8 packed values written per cell
 }
 
 // The same row kernel in the unfused order: all red rows, then all black rows.
@@ -164,8 +187,10 @@ void Grids(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_CopyRoof)->Arg(1 << 24)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Sor)->Apply(Grids);
+BENCHMARK(BM_SorUnpacked)->Apply(Grids);
 BENCHMARK(BM_SorUnfused)->Apply(Grids);
 BENCHMARK(BM_SorTextbookSerial)->Apply(Grids);
+BENCHMARK(BM_SorRepack)->Apply(Grids);
 BENCHMARK(BM_Residual)->Apply(Grids);
 
 }  // namespace

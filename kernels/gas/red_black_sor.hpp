@@ -26,6 +26,7 @@
 // while the lanes left out are being written by the task of that row. A full load would read
 // them (and throw them away): harmless on x86, but a data race in the C++ sense and a
 // ThreadSanitizer report. E, W and P lie in the kernel's own row (see sor_row).
+// sor_row_packed (AVX2) does the same from colour-packed coefficients with every lane useful.
 // Without AVX (the `baseline` SIMD preset) the row is relaxed by the scalar loop alone.
 // The scalar tail repeats the vector arithmetic operation for operation, so a cell's value does
 // not depend on whether it fell in the body or the tail (no FMA contraction: -ffp-contract=off).
@@ -64,14 +65,13 @@ inline simd::Batch load_lanes(const double* p, LaneMask m) {
 inline void store_lanes(double* p, LaneMask m, const simd::Batch& v) {
   _mm512_mask_storeu_pd(p, m, v);
 }
-// (c1, ..., c7, n0) and (p7, c0, ..., c6): the E and W neighbours of the vector c.
+// (c1, ..., c7, n0) and (p7, c0, ..., c6): the E and W neighbours of the vector c. (Two-source
+// permutes; valignq would do too, but GCC 12 warns inside its intrinsic.)
 inline simd::Batch east_of(const simd::Batch& c, const simd::Batch& n) {
-  return _mm512_castsi512_pd(
-      _mm512_alignr_epi64(_mm512_castpd_si512(n), _mm512_castpd_si512(c), 1));
+  return _mm512_permutex2var_pd(c, _mm512_setr_epi64(1, 2, 3, 4, 5, 6, 7, 8), n);
 }
 inline simd::Batch west_of(const simd::Batch& p, const simd::Batch& c) {
-  return _mm512_castsi512_pd(
-      _mm512_alignr_epi64(_mm512_castpd_si512(c), _mm512_castpd_si512(p), 7));
+  return _mm512_permutex2var_pd(p, _mm512_setr_epi64(7, 8, 9, 10, 11, 12, 13, 14), c);
 }
 #else
 static_assert(simd::kWidth == 4);
@@ -180,6 +180,80 @@ inline void sor_row(const SevenPointRow r, double* x, std::size_t nx, std::size_
   // Scalar tail (or the whole row without AVX).
   detail::sor_cells(r, x, i, nx + 1, sy, sz, first, omega);
 }
+
+#if defined(__AVX2__)
+#define POLLEN_SOR_PACKED 1
+// Colour-packed coefficients. A sweep of one colour needs the coefficients of half the cells,
+// but in the padded layout they share cache lines and vectors with the other half. Packed once
+// per solve, the coefficients of one colour of one row sit in groups: a group covers 8
+// consecutive cells i .. i + 7 (i of the colour), that is 4 cells of the colour, and holds 8
+// vectors (a_e, a_w, a_n, a_s, a_t, a_b, b, a_p) of 4 lanes. Lane l holds the cell
+// i + kPackLaneCell[l], the order in which unpacklo/unpackhi split 8 consecutive values
+// (x_i, x_i+4, x_i+2, x_i+6). Every lane of a vector is then useful. Cells past the last full
+// group are relaxed by the scalar loop from the unpacked arrays.
+inline constexpr std::size_t kPackLanes = 4;
+inline constexpr std::size_t kPackGroup = 8 * kPackLanes;  // doubles per group
+inline constexpr std::size_t kPackLaneCell[kPackLanes] = {0, 4, 2, 6};
+
+/// Full groups of the colour whose first cell is `first` (1 or 2) in a row of nx cells.
+inline std::size_t packed_groups(std::size_t nx, std::size_t first) {
+  const std::size_t cells = nx >= first ? (nx - first) / 2 + 1 : 0;
+  return cells / kPackLanes;
+}
+
+/// Packs the full groups of one colour of one row.  in: r, nx, first;  out: packed.
+inline void pack_row(const SevenPointRow& r, std::size_t nx, std::size_t first, double* packed) {
+  const double* arrays[8] = {r.a_e, r.a_w, r.a_n, r.a_s, r.a_t, r.a_b, r.b, r.a_p};
+  const std::size_t groups = packed_groups(nx, first);
+  for (std::size_t g = 0; g < groups; ++g)
+    for (std::size_t c = 0; c < 8; ++c)
+      for (std::size_t l = 0; l < kPackLanes; ++l)
+        packed[g * kPackGroup + c * kPackLanes + l] = arrays[c][first + 8 * g + kPackLaneCell[l]];
+}
+
+/// sor_row with the row's coefficients packed (pack_row; 32-byte aligned). The same arithmetic
+/// in the same order as the scalar loop, so results are bitwise those of sor_row.
+///   in:  packed, r (for the scalar tail), nx, sy, sz, first, omega;  in/out: x
+inline void sor_row_packed(const double* packed, const SevenPointRow r, double* x, std::size_t nx,
+                           std::size_t sy, std::size_t sz, std::size_t first, double omega) {
+  using V = xsimd::batch<double, xsimd::avx2>;
+  const V omega_v(omega), keep_v(1.0 - omega);
+  // Lanes 0 and 2 of 4 consecutive cells starting at a cell of the colour: the colour's cells.
+  // As in sor_row, only these are read in the rows that other tasks write, and only these are
+  // stored.
+  const __m256i mask = _mm256_setr_epi64x(-1, 0, -1, 0);
+  const auto far = [&](const double* p) -> V {
+    return _mm256_unpacklo_pd(_mm256_maskload_pd(p, mask), _mm256_maskload_pd(p + 4, mask));
+  };
+  const std::size_t groups = packed_groups(nx, first);
+  V prev_e(x[first - 1]);  // lane 3: the W neighbour of the first cell
+  for (std::size_t g = 0; g < groups; ++g) {
+    const std::size_t i = first + 8 * g;
+    const double* pk = packed + g * kPackGroup;
+    // Own row, cells i .. i + 7 (i + 7 <= nx + 1): P = (i, i+4, i+2, i+6), E = (i+1, ...).
+    const __m256d lo = _mm256_loadu_pd(x + i), hi = _mm256_loadu_pd(x + i + 4);
+    const V x_p = _mm256_unpacklo_pd(lo, hi);
+    const V x_e = _mm256_unpackhi_pd(lo, hi);
+    // W = (i-1, i+3, i+1, i+5): E's lanes (-, 2, 0, 1) and the previous group's lane 3.
+    const V x_w = _mm256_blend_pd(_mm256_permute4x64_pd(x_e, _MM_SHUFFLE(1, 0, 2, 3)),
+                                  _mm256_permute4x64_pd(prev_e, _MM_SHUFFLE(3, 3, 3, 3)), 0b0001);
+    V s = V::load_aligned(pk) * x_e;
+    s += V::load_aligned(pk + 4) * x_w;
+    s += V::load_aligned(pk + 8) * far(x + i + sy);
+    s += V::load_aligned(pk + 12) * far(x + i - sy);
+    s += V::load_aligned(pk + 16) * far(x + i + sz);
+    s += V::load_aligned(pk + 20) * far(x + i - sz);
+    s += V::load_aligned(pk + 24);
+    const V gs = s / V::load_aligned(pk + 28);
+    const V x_new = keep_v * x_p + omega_v * gs;
+    // Interleave back with E (the other colour) and store the colour's lanes.
+    _mm256_maskstore_pd(x + i, mask, _mm256_unpacklo_pd(x_new, x_e));
+    _mm256_maskstore_pd(x + i + 4, mask, _mm256_unpackhi_pd(x_new, x_e));
+    prev_e = x_e;
+  }
+  detail::sor_cells(r, x, first + 8 * groups, nx + 1, sy, sz, first, omega);
+}
+#endif
 
 /// L1 norm of the residual, sum over i in [1, nx] of |b + sum_nb a_nb x_nb - a_P x_P|, of one
 /// row. Vector lanes are accumulated separately and added in lane order, then the tail: a fixed

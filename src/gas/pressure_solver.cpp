@@ -1,22 +1,27 @@
-// Red-black SOR driver: threads, row order and convergence checks; the update itself is
-// kernels/gas/red_black_sor.hpp.
+// Red-black SOR driver: threads, row order, coefficient packing and convergence checks; the
+// updates themselves are kernels/gas/red_black_sor.hpp.
 //
 // Rows. The interior x-rows (j, k), j in [1, ny], k in [1, nz], are numbered r = (j - 1) +
 // ny (k - 1). A row's neighbours (j +- 1, k +- 1) are at most L rows away, L = ny in 3-D and
 // L = 1 when nz = 1.
 //
-// One iteration, fused. Relaxing red everywhere and then black everywhere streams the eight
-// coefficient arrays twice. Instead, each task walks its block of rows [r0, r1) once: red on
-// row r, then black on row q = r - L, whose red neighbours (rows q - L .. q + L) are final by
-// then, while no red row still to come reads row q (they are more than L rows away). This
-// holds inside a block; a block's first and last L rows need red rows of the neighbouring
-// blocks, so their black sweep waits for a second parallel loop. Every cell is updated from
-// exactly the values the plain red-then-black order gives, so the result is the same bit for
-// bit for any block count (thread count), and the same as the textbook order.
+// Packing. With AVX2 the coefficients are copied once per RedBlackSor into colour-packed
+// groups (sor_row_packed): a sweep then streams only its colour's coefficients with every
+// lane useful, 1.2x faster than computing whole mixed vectors (sor_row) on the paper grid.
+//
+// One iteration, fused. Relaxing red everywhere and then black everywhere walks all rows twice.
+// Instead, each task walks its block of rows [r0, r1) once: red on row r, then black on row
+// q = r - L, whose red neighbours (rows q - L .. q + L) are final by then, while no red row
+// still to come reads row q (they are more than L rows away). Unpacked, the black row finds
+// its coefficients still in cache; packed, x is reused. This holds inside a block; a block's
+// first and last L rows need red rows of the neighbouring blocks, so their black sweep waits
+// for a second parallel loop. Every cell is updated from exactly the values the plain
+// red-then-black order gives, so the result is the same bit for bit for any block count
+// (thread count), and the same as the textbook order.
 //
 // Races. In the first loop a task reads, as N/S/T/B neighbours, black cells of its neighbour
 // blocks' edge rows (written only in the second loop) and writes red cells that only its own
-// block reads as neighbours; the kernel's masked loads and stores touch nothing else. In the
+// block reads as neighbours; the kernels' masked loads and stores touch nothing else. In the
 // second loop tasks read red cells only and write black cells of their own rows.
 //
 // Residual. Per-row L1 sums land in an array indexed by row and are added serially in row
@@ -29,6 +34,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "kernels/gas/red_black_sor.hpp"
@@ -71,19 +77,34 @@ SevenPointRow row_of(const SevenPointSystem& s, std::size_t base) {
           s.a_s.data() + base, s.a_t.data() + base, s.a_b.data() + base, s.b.data() + base};
 }
 
-void relax(const RowSpace& rs, const SevenPointSystem& s, double* x, const Row& row, int colour,
-           double omega) {
+// The colour-packed coefficients (RedBlackSor), or none.
+struct Packing {
+  const double* data = nullptr;
+  const std::size_t* group_offset[2] = {nullptr, nullptr};  // per colour, per row
+};
+
+void relax(const RowSpace& rs, const SevenPointSystem& s, [[maybe_unused]] const Packing& pk,
+           double* x, const Row& row, int colour, double omega) {
   const std::size_t base = rs.base(row);
   // Smallest i >= 1 with (i + j + k) % 2 == colour.
   const std::size_t first = (1 + row.j + row.k) % 2 == std::size_t(colour) ? 1 : 2;
+#if defined(POLLEN_SOR_PACKED)
+  if (pk.data) {
+    const std::size_t r = (row.j - 1) + rs.ny * (row.k - 1);
+    sor_row_packed(pk.data + pk.group_offset[colour][r] * kPackGroup, row_of(s, base), x + base,
+                   rs.nx, rs.sy, rs.sz, first, omega);
+    return;
+  }
+#endif
   sor_row(row_of(s, base), x + base, rs.nx, rs.sy, rs.sz, first, omega);
 }
 
 // Relaxes one colour on rows [r_begin, r_end).
-void relax_range(const RowSpace& rs, const SevenPointSystem& s, double* x, std::size_t r_begin,
-                 std::size_t r_end, int colour, double omega) {
+void relax_range(const RowSpace& rs, const SevenPointSystem& s, const Packing& pk, double* x,
+                 std::size_t r_begin, std::size_t r_end, int colour, double omega) {
   Row row = rs.row(r_begin);
-  for (std::size_t r = r_begin; r < r_end; ++r, rs.step(row)) relax(rs, s, x, row, colour, omega);
+  for (std::size_t r = r_begin; r < r_end; ++r, rs.step(row))
+    relax(rs, s, pk, x, row, colour, omega);
 }
 
 // Blocks: one per thread that may run (performance only; results do not depend on it), each
@@ -95,8 +116,8 @@ std::size_t block_count(const RowSpace& rs) {
   return std::clamp<std::size_t>(rs.rows / (2 * rs.lag), 1, std::max<std::size_t>(threads, 1));
 }
 
-void iterate_once(const RowSpace& rs, const SevenPointSystem& s, double* x, double omega,
-                  std::size_t blocks) {
+void iterate_once(const RowSpace& rs, const SevenPointSystem& s, const Packing& pk, double* x,
+                  double omega, std::size_t blocks) {
   const std::size_t L = rs.lag;
   auto block = [&](std::size_t b) {
     return std::pair{rs.rows * b / blocks, rs.rows * (b + 1) / blocks};
@@ -108,9 +129,9 @@ void iterate_once(const RowSpace& rs, const SevenPointSystem& s, double* x, doub
       const auto [r0, r1] = block(b);
       Row red = rs.row(r0), black = rs.row(r0 + L);  // black: q = r - L, used from r0 + 2 L
       for (std::size_t r = r0; r < r1; ++r, rs.step(red)) {
-        relax(rs, s, x, red, kRed, omega);
+        relax(rs, s, pk, x, red, kRed, omega);
         if (r >= r0 + 2 * L) {
-          relax(rs, s, x, black, kBlack, omega);
+          relax(rs, s, pk, x, black, kBlack, omega);
           rs.step(black);
         }
       }
@@ -121,8 +142,8 @@ void iterate_once(const RowSpace& rs, const SevenPointSystem& s, double* x, doub
     for (std::size_t b = br.begin(); b != br.end(); ++b) {
       const auto [r0, r1] = block(b);
       const std::size_t low_end = std::min(r0 + L, r1);
-      relax_range(rs, s, x, r0, low_end, kBlack, omega);
-      relax_range(rs, s, x, std::max(r1 >= L ? r1 - L : 0, low_end), r1, kBlack, omega);
+      relax_range(rs, s, pk, x, r0, low_end, kBlack, omega);
+      relax_range(rs, s, pk, x, std::max(r1 >= L ? r1 - L : 0, low_end), r1, kBlack, omega);
     }
   });
 }
@@ -145,11 +166,84 @@ double residual_with(const RowSpace& rs, const SevenPointSystem& s, const double
 
 }  // namespace
 
+RedBlackSor::RedBlackSor(const Grid& grid, const SevenPointSystem& system,
+                         [[maybe_unused]] bool pack)
+    : m_grid(grid), m_system(system) {
+#if defined(POLLEN_SOR_PACKED)
+  if (!pack) return;
+  const RowSpace rs(grid);
+  for (int colour : {kRed, kBlack}) {
+    auto& offset = m_group_offset[colour];
+    offset.resize(rs.rows + 1);
+    offset[0] = 0;
+    Row row = rs.row(0);
+    for (std::size_t r = 0; r < rs.rows; ++r, rs.step(row)) {
+      const std::size_t first = (1 + row.j + row.k) % 2 == std::size_t(colour) ? 1 : 2;
+      offset[r + 1] = offset[r] + packed_groups(rs.nx, first);
+    }
+  }
+  const std::size_t red_groups = m_group_offset[kRed][rs.rows];
+  for (std::size_t& o : m_group_offset[kBlack]) o += red_groups;  // black after red
+  const std::size_t groups = m_group_offset[kBlack][rs.rows];
+  if (groups == 0) return;  // rows too short: the scalar kernel does all
+  constexpr std::size_t kAlign = 32 / sizeof(double);
+  m_packed.resize(groups * kPackGroup + kAlign);
+  const auto address = reinterpret_cast<std::uintptr_t>(m_packed.data()) / sizeof(double);
+  m_packed_begin = (kAlign - address % kAlign) % kAlign;
+  repack();
+#endif
+}
+
+void RedBlackSor::repack() {
+#if defined(POLLEN_SOR_PACKED)
+  if (m_packed.empty()) return;
+  const RowSpace rs(m_grid);
+  double* packed = m_packed.data() + m_packed_begin;
+  using Range = tbb::blocked_range<std::size_t>;
+  pollen::parallel_for(Range(0, rs.rows, 16), [&](const Range& rr) {
+    Row row = rs.row(rr.begin());
+    for (std::size_t r = rr.begin(); r != rr.end(); ++r, rs.step(row))
+      for (int colour : {kRed, kBlack}) {
+        const std::size_t first = (1 + row.j + row.k) % 2 == std::size_t(colour) ? 1 : 2;
+        pack_row(row_of(m_system, rs.base(row)), rs.nx, first,
+                 packed + m_group_offset[colour][r] * kPackGroup);
+      }
+  });
+#endif
+}
+
+void RedBlackSor::iterate(Field& x, double omega, int iterations) const {
+  const RowSpace rs(m_grid);
+  const std::size_t blocks = block_count(rs);
+  Packing pk;
+  if (!m_packed.empty())
+    pk = {m_packed.data() + m_packed_begin, {m_group_offset[0].data(), m_group_offset[1].data()}};
+  for (int it = 0; it < iterations; ++it) iterate_once(rs, m_system, pk, x.data(), omega, blocks);
+}
+
+SorResult RedBlackSor::solve(Field& x, const SorSettings& settings) const {
+  const RowSpace rs(m_grid);
+  std::vector<double> per_row;
+  SorResult result;
+  result.initial_residual = residual_with(rs, m_system, x.data(), per_row);
+  const double target =
+      std::max(settings.relative_tolerance * result.initial_residual, settings.absolute_tolerance);
+  result.residual = result.initial_residual;
+  result.converged = result.residual <= target;
+  const int check_every = std::max(settings.check_every, 1);
+  while (!result.converged && result.iterations < settings.max_iterations) {
+    const int n = std::min(check_every, settings.max_iterations - result.iterations);
+    iterate(x, settings.omega, n);
+    result.iterations += n;
+    result.residual = residual_with(rs, m_system, x.data(), per_row);
+    result.converged = result.residual <= target;
+  }
+  return result;
+}
+
 void sor_iterate(const Grid& grid, const SevenPointSystem& system, Field& x, double omega,
                  int iterations) {
-  const RowSpace rs(grid);
-  const std::size_t blocks = block_count(rs);
-  for (int it = 0; it < iterations; ++it) iterate_once(rs, system, x.data(), omega, blocks);
+  RedBlackSor(grid, system).iterate(x, omega, iterations);
 }
 
 double residual_l1(const Grid& grid, const SevenPointSystem& system, const Field& x) {
@@ -159,24 +253,7 @@ double residual_l1(const Grid& grid, const SevenPointSystem& system, const Field
 
 SorResult solve_red_black_sor(const Grid& grid, const SevenPointSystem& system, Field& x,
                               const SorSettings& settings) {
-  const RowSpace rs(grid);
-  const std::size_t blocks = block_count(rs);
-  std::vector<double> per_row;
-  SorResult result;
-  result.initial_residual = residual_with(rs, system, x.data(), per_row);
-  const double target =
-      std::max(settings.relative_tolerance * result.initial_residual, settings.absolute_tolerance);
-  result.residual = result.initial_residual;
-  result.converged = result.residual <= target;
-  const int check_every = std::max(settings.check_every, 1);
-  while (!result.converged && result.iterations < settings.max_iterations) {
-    const int n = std::min(check_every, settings.max_iterations - result.iterations);
-    for (int it = 0; it < n; ++it) iterate_once(rs, system, x.data(), settings.omega, blocks);
-    result.iterations += n;
-    result.residual = residual_with(rs, system, x.data(), per_row);
-    result.converged = result.residual <= target;
-  }
-  return result;
+  return RedBlackSor(grid, system).solve(x, settings);
 }
 
 }  // namespace pollen::gas

@@ -5,6 +5,10 @@
 // on the interior cells of a Grid, all arrays in the grid's padded layout. Boundary
 // conditions are folded into a_p and b by whoever assembles the system, with the coefficient
 // towards a ghost cell set to zero, so ghost values of x never enter.
+#include <array>
+#include <cstddef>
+#include <vector>
+
 #include "src/gas/grid.hpp"
 
 namespace pollen::gas {
@@ -29,6 +33,30 @@ struct SorResult {
   double initial_residual = 0.0;  // L1 norm of b + sum a_nb x_nb - a_p x_P over interior cells
   double residual = 0.0;
   bool converged = false;
+};
+
+/// Red-black SOR prepared for one system: on AVX2 machines it packs the coefficients by
+/// colour once (kernels/gas/red_black_sor.hpp; about the memory of the eight arrays again), so
+/// that a sweep streams only the colour it relaxes and every vector lane is useful. pack =
+/// false relaxes from the padded arrays directly (same result, bit for bit). Holds references
+/// to grid and system, which must outlive it; after the system's values change, call
+/// repack() (which reuses the storage: first touch of fresh memory is slow on our VMs, about
+/// 0.25 GB/s). The free functions below build one per call.
+class RedBlackSor {
+ public:
+  RedBlackSor(const Grid& grid, const SevenPointSystem& system, bool pack = true);
+  /// Copies the system's coefficients again (same grid, new values).
+  void repack();
+  /// `iterations` iterations (red sweep, then black sweep) without residual checks.
+  void iterate(Field& x, double omega, int iterations = 1) const;
+  SorResult solve(Field& x, const SorSettings& settings) const;
+
+ private:
+  const Grid& m_grid;
+  const SevenPointSystem& m_system;
+  std::vector<double> m_packed;    // colour-packed coefficients (empty without AVX2)
+  std::size_t m_packed_begin = 0;  // first 32-byte aligned element of m_packed
+  std::array<std::vector<std::size_t>, 2> m_group_offset;  // per colour and row, in groups
 };
 
 /// Solves in place; x holds the initial guess. Bitwise the same result for any thread count.

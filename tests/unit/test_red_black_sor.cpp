@@ -250,18 +250,25 @@ Problem random_system(std::array<int, 3> cells) {
 }
 
 // Grids: odd nx (not a multiple of the SIMD width), 2-D (nz = 1), single rows and cells.
-const std::vector<std::array<int, 3>> kShapes{{13, 6, 20}, {37, 50, 1}, {8, 8, 8},
-                                              {1, 1, 1},   {5, 1, 1},   {1, 3, 1},
-                                              {2, 1, 2},   {7, 2, 3},   {50, 20, 20}};
+const std::vector<std::array<int, 3>> kShapes{{13, 6, 20}, {37, 50, 1}, {8, 8, 8},   {1, 1, 1},
+                                              {5, 1, 1},   {1, 3, 1},   {2, 1, 2},   {7, 2, 3},
+                                              {9, 4, 3},   {16, 3, 5},  {50, 20, 20}};
 
+// Both kernels: colour-packed coefficients and the padded arrays directly.
 TEST(RedBlackSor, MatchesTextbookOrderBitwise) {
   for (const auto& cells : kShapes) {
     Problem p = random_system(cells);
-    Field x = p.exact, ref = p.exact;  // random start, ghosts included
+    Field ref = p.exact;  // random start, ghosts included
     for (int it = 0; it < 7; ++it) reference_iteration(p.grid, p.system, ref, 1.7);
+    for (bool pack : {true, false}) {
+      Field x = p.exact;
+      RedBlackSor(p.grid, p.system, pack).iterate(x, 1.7, 7);
+      EXPECT_EQ(0, std::memcmp(x.data(), ref.data(), x.size() * sizeof(double)))
+          << cells[0] << "x" << cells[1] << "x" << cells[2] << (pack ? " packed" : " unpacked");
+    }
+    Field x = p.exact;
     sor_iterate(p.grid, p.system, x, 1.7, 7);
-    EXPECT_EQ(0, std::memcmp(x.data(), ref.data(), x.size() * sizeof(double)))
-        << cells[0] << "x" << cells[1] << "x" << cells[2];
+    EXPECT_EQ(0, std::memcmp(x.data(), ref.data(), x.size() * sizeof(double)));
   }
 }
 
@@ -286,6 +293,18 @@ TEST(RedBlackSor, ResidualMatchesDirectSum) {
 TEST(RedBlackSor, BitwiseEqualFor1To3Threads) {
   for (const auto& cells : kShapes) {
     Problem p = random_system(cells);
+    // The unpacked kernel across threads too (the solver itself packs).
+    {
+      std::vector<Field> xs;
+      for (int threads : {1, 3}) {
+        tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+        tbb::task_arena arena(threads);
+        Field x = p.exact;
+        arena.execute([&] { RedBlackSor(p.grid, p.system, false).iterate(x, 1.6, 9); });
+        xs.push_back(std::move(x));
+      }
+      EXPECT_EQ(0, std::memcmp(xs[0].data(), xs[1].data(), xs[0].size() * sizeof(double)));
+    }
     std::vector<Field> results;
     std::vector<SorResult> stats;
     for (int threads : {1, 2, 3}) {
