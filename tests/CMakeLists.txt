@@ -32,3 +32,8 @@ pollen_test(test_dem_long LABEL dem SOURCES verification/test_energy_and_settlin
 pollen_test(test_case_file LABEL io SOURCES unit/test_case_file.cpp)
 pollen_test(test_gas_boundaries LABEL gas SOURCES unit/test_gas_boundaries.cpp)
 pollen_test(test_gas_sor LABEL gas SOURCES unit/test_red_black_sor.cpp)
+pollen_test(test_gas_verification LABEL gas SOURCES
+  verification/test_gas_cavity.cpp
+  verification/test_gas_duct.cpp
+  verification/test_gas_turbulence.cpp
+  verification/test_gas_box.cpp)

@@ -31,7 +31,9 @@ std::string residual_text(const Residuals& r, bool turbulent) {
 void write_outputs(const std::filesystem::path& out, const GasCase& c, const GasSolver& s,
                    const std::string& status, const Residuals& last, double wall,
                    std::int64_t iterations) {
-  for (const auto& line : c.probes) gas::write_probe_csv(out, c.grid, s.fields(), line);
+  gas::GasFields shown = s.fields();
+  shown.p = s.static_pressure();
+  for (const auto& line : c.probes) gas::write_probe_csv(out, c.grid, shown, line);
   std::string patches;
   for (std::size_t n = 0; n < c.boundaries.patches.size(); ++n) {
     const auto& p = c.boundaries.patches[n];
@@ -114,11 +116,11 @@ void run_gas_case(CaseFile& file, const std::filesystem::path& out, int threads)
                           residual_text(last, turbulent), c.settings.tolerance));
         }
         if (solver.time() >= next_output - 0.5 * c.dt) {
-          for (const auto& line : c.probes) {
-            const auto dir = out / fmt::format("t_{:.6f}", solver.time());
-            std::filesystem::create_directories(dir);
-            gas::write_probe_csv(dir, c.grid, solver.fields(), line);
-          }
+          const auto dir = out / fmt::format("t_{:.6f}", solver.time());
+          std::filesystem::create_directories(dir);
+          gas::GasFields shown = solver.fields();
+          shown.p = solver.static_pressure();
+          for (const auto& line : c.probes) gas::write_probe_csv(dir, c.grid, shown, line);
           next_output += c.output_interval;
         }
         if (c.verbosity >= 2 || (c.verbosity == 1 && (due() || n == steps))) {

@@ -40,19 +40,19 @@ struct Patch {
 /// axes (a < b in axis order).
 struct FaceOpenings {
   int n_a = 0, n_b = 0;
-  std::vector<double> inlet_fraction;    // area fraction covered by inlets
-  std::vector<double> inflow_velocity;   // sum over inlets of fraction x speed [m/s]
-  std::vector<double> inlet_k;           // sum over inlets of fraction x k_in
-  std::vector<double> inlet_epsilon;     // sum over inlets of fraction x epsilon_in
-  std::vector<double> outlet_fraction;   // area fraction covered by outlets
-  std::vector<double> outlet_pressure;   // sum over outlets of fraction x pressure [Pa]
+  std::vector<double> inlet_fraction;   // area fraction covered by inlets
+  std::vector<double> inflow_velocity;  // sum over inlets of fraction x speed [m/s]
+  std::vector<double> inlet_k;          // sum over inlets of fraction x k_in
+  std::vector<double> inlet_epsilon;    // sum over inlets of fraction x epsilon_in
+  std::vector<double> outlet_fraction;  // area fraction covered by outlets
+  std::vector<double> outlet_pressure;  // sum over outlets of fraction x pressure [Pa]
   std::size_t at(int a, int b) const { return static_cast<std::size_t>(a) + std::size_t(n_a) * b; }
 };
 
 /// A patch's covered boundary faces, for flow-rate accounting per patch.
 struct PatchFaces {
-  std::vector<int> a, b;            // tangential face indices (0-based)
-  std::vector<double> fraction;     // covered area fraction of each
+  std::vector<int> a, b;         // tangential face indices (0-based)
+  std::vector<double> fraction;  // covered area fraction of each
 };
 
 struct Boundaries {
@@ -72,9 +72,12 @@ class PatchError : public std::runtime_error {
 /// The tangential axes (a, b) of a face, a < b.
 inline std::array<int, 2> tangential_axes(Face f) {
   switch (face_axis(f)) {
-    case 0: return {1, 2};
-    case 1: return {0, 2};
-    default: return {0, 1};
+    case 0:
+      return {1, 2};
+    case 1:
+      return {0, 2};
+    default:
+      return {0, 1};
   }
 }
 

@@ -8,12 +8,12 @@
 namespace pollen::gas {
 
 struct GasFields {
-  Field u, v, w;            // velocity components on x-, y- and z-faces [m/s]
-  Field p;                  // pressure [Pa], cell-centred
-  Field k;                  // turbulent kinetic energy [m^2/s^2]
-  Field epsilon;            // its dissipation rate [m^2/s^3]
-  Field nu_t;               // eddy (kinematic) viscosity mu_e / rho [m^2/s]
-  Field void_fraction;      // eps_g, 1 where there are no particles
+  Field u, v, w;                          // velocity components on x-, y- and z-faces [m/s]
+  Field p;                                // pressure [Pa], cell-centred
+  Field k;                                // turbulent kinetic energy [m^2/s^2]
+  Field epsilon;                          // its dissipation rate [m^2/s^3]
+  Field nu_t;                             // eddy (kinematic) viscosity mu_e / rho [m^2/s]
+  Field void_fraction;                    // eps_g, 1 where there are no particles
   std::array<Field, 3> interphase_force;  // momentum source per unit volume, cell-centred [N/m^3]
 
   explicit GasFields(const Grid& g)

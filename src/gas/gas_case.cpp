@@ -56,6 +56,11 @@ GasCase read_gas_case(CaseFile& f) {
   s.frame_acceleration.t = {0.0};
   s.frame_acceleration.value = {f.vec3("body.frame_acceleration", std::array<double, 3>{})};
 
+  const std::string outlet = f.string("gas.outlet_pressure", "ambient");
+  if (outlet != "ambient" && outlet != "box_frame")
+    f.fail("gas.outlet_pressure",
+           "expected \"ambient\" (outlets vent to still air in the lab) or \"box_frame\"");
+  s.outlet_in_box_frame = outlet == "box_frame";
   const std::string mode = f.string("gas.mode", "steady");
   if (mode == "steady") {
     c.mode = RunMode::steady;
@@ -73,7 +78,7 @@ GasCase read_gas_case(CaseFile& f) {
 
   // Numerics.
   s.central_blend = f.number("gas.solver.central_blend", d.central_blend, 0.0, 1.0);
-  const std::string algorithm = f.string("gas.solver.algorithm", "SIMPLE");
+  const std::string algorithm = f.string("gas.solver.algorithm", d.simplec ? "SIMPLEC" : "SIMPLE");
   if (algorithm != "SIMPLE" && algorithm != "SIMPLEC")
     f.fail("gas.solver.algorithm",
            "expected \"SIMPLE\" or \"SIMPLEC\", found \"" + algorithm + "\"");

@@ -29,20 +29,22 @@ struct GasSettings {
   KEpsilonConstants k_eps;
   std::array<double, 3> gravity{0.0, 0.0, -9.8};  // [m/s^2]
   VectorSchedule frame_acceleration;              // a of the box; the gas feels -a [m/s^2]
+  // Outlets vent to an ambient at rest in the lab (false, CASE.md's assumption) or to one
+  // that shares the box's body force (true): see GasSolver::outlet_modified_pressure.
+  bool outlet_in_box_frame = false;
 
   // Convection: implicit first-order upwind plus a deferred correction towards central
   // differences, blended by this factor (0 = upwind, 1 = central; Khosla & Rubin 1974).
-  double central_blend = 1.0;
-  double turbulence_central_blend = 0.0;  // k and epsilon: upwind (bounded)
+  double central_blend = 0.0;
 
   // SIMPLE (Patankar & Spalding 1972): under-relaxation and convergence per step.
-  bool simplec = false;  // SIMPLEC (Van Doormaal & Raithby 1984) instead of SIMPLE
-  double relax_velocity = 0.7;
-  double relax_pressure = 0.3;
+  bool simplec = true;  // SIMPLEC (Van Doormaal & Raithby 1984); false: SIMPLE
+  double relax_velocity = 0.8;
+  double relax_pressure = 1.0;  // SIMPLE needs about 1 - relax_velocity
   double relax_turbulence = 0.7;
   double tolerance = 1e-6;        // normalised continuity and momentum residuals
   int max_outer_iterations = 50;  // per time step (transient)
-  SorSettings pressure_sor{1.8, 1e-3, 0.0, 2000, 10};
+  SorSettings pressure_sor{1.8, 1e-2, 0.0, 300, 10};
   SorSettings momentum_sor{1.0, 1e-2, 0.0, 50, 5};
 };
 

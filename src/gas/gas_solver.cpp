@@ -134,7 +134,9 @@ void GasSolver::update_ghosts() {
           // Cell-centred scalars. Pressure: zero gradient at walls and inlets, the outlet
           // pressure on outlets. k, epsilon: inlet values, zero gradient elsewhere (wall
           // functions fix the wall-adjacent cells themselves).
-          const double p_out = f_out > 0.0 ? o.outlet_pressure[at] / f_out : 0.0;
+          const double p_out =
+              f_out > 0.0 ? outlet_modified_pressure(face, ia, ib, o.outlet_pressure[at] / f_out)
+                          : 0.0;
           m_f.p[gi] = (1.0 - f_out) * m_f.p[ii] + f_out * (2.0 * p_out - m_f.p[ii]);
           if (f_in > 0.0) {
             const double k_in = o.inlet_k[at] / f_in, e_in = o.inlet_epsilon[at] / f_in;
@@ -183,7 +185,8 @@ void GasSolver::update_outlet_velocities() {
           const std::size_t bi = g.index(cb[0], cb[1], cb[2]);
           const std::size_t ni = g.index(cn[0], cn[1], cn[2]);
           const std::size_t ci = g.index(cc[0], cc[1], cc[2]);
-          const double p_out = o.outlet_pressure[at] / f_out;
+          const double p_out =
+              outlet_modified_pressure(face, ia, ib, o.outlet_pressure[at] / f_out);
           // a_p of the adjacent interior momentum node; 2 for the half-cell distance.
           const double a_p = g.cells[a] > 1 ? m_momentum[a].a_p[ni] : 0.0;
           const double d_open = a_p > 0.0 ? 2.0 * m_f.void_fraction[ci] * area / a_p : 0.0;
@@ -193,6 +196,42 @@ void GasSolver::update_outlet_velocities() {
         }
     }
   }
+}
+
+// The uniform body force rho (g - a_frame) is absorbed into the modified pressure
+// p_m = p - rho (g - a_frame).x: since it is multiplied by eps like grad p, the two combine
+// exactly, -eps grad p + eps rho b = -eps grad p_m, and a hydrostatic state costs SIMPLE
+// nothing. It returns at the outlets: by default (CASE.md) they vent to an ambient at rest in
+// the lab, p_ambient = pressure + rho g.x, so p_m = pressure + rho a_frame.x there; with
+// gas.outlet_pressure = "box_frame" the ambient shares the box's body force and p_m = pressure.
+std::array<double, 3> GasSolver::body_acceleration() const {
+  const auto a = m_settings.frame_acceleration.at(m_time);
+  return {m_settings.gravity[0] - a[0], m_settings.gravity[1] - a[1], m_settings.gravity[2] - a[2]};
+}
+
+double GasSolver::outlet_modified_pressure(Face face, int ia, int ib, double pressure) const {
+  if (m_settings.outlet_in_box_frame) return pressure;
+  const Grid& g = m_grid;
+  const auto t = tangential_axes(face);
+  std::array<double, 3> x{};
+  x[face_axis(face)] = face_is_max(face) ? g.size[face_axis(face)] : 0.0;
+  x[t[0]] = (ia + 0.5) * g.spacing(t[0]);
+  x[t[1]] = (ib + 0.5) * g.spacing(t[1]);
+  const auto a = m_settings.frame_acceleration.at(m_time);
+  return pressure + m_settings.density * (a[0] * x[0] + a[1] * x[1] + a[2] * x[2]);
+}
+
+Field GasSolver::static_pressure() const {
+  const Grid& g = m_grid;
+  const auto b = body_acceleration();
+  Field p = m_f.p;
+  for (int k = 0; k <= g.nz() + 1; ++k)
+    for (int j = 0; j <= g.ny() + 1; ++j)
+      for (int i = 0; i <= g.nx() + 1; ++i) {
+        const double x = (i - 0.5) * g.dx(), y = (j - 0.5) * g.dy(), z = (k - 0.5) * g.dz();
+        p[g.index(i, j, k)] += m_settings.density * (b[0] * x + b[1] * y + b[2] * z);
+      }
+  return p;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -231,8 +270,6 @@ void GasSolver::assemble_momentum(int a, double dt) {
   const Field& p = m_f.p;
   const Field& src = m_f.interphase_force[a];
   const bool turbulent = set.turbulence == TurbulenceModel::k_epsilon;
-  const auto frame = set.frame_acceleration.at(m_time);
-  const double body = set.gravity[a] - frame[a];
   const double alpha = set.relax_velocity;
   const double gamma = set.central_blend;
   SevenPointSystem& sys = m_momentum[a];
@@ -321,7 +358,6 @@ void GasSolver::assemble_momentum(int a, double dt) {
     }
     a_p += a_time;
     b += eps_f * (vol / g.spacing(a)) * (p[i] - p[i + sa]);  // -eps grad p
-    b += rho * eps_f * vol * body;                           // gravity and frame force
     b += vol * 0.5 * (src[i] + src[i + sa]);                 // interphase force on the gas
     // Under-relaxation (Patankar 1980, Sec. 4.6).
     const double a_relaxed = a_p / alpha;

@@ -74,6 +74,12 @@ class GasSolver {
   /// boundary conditions (done by the constructor; again after editing fields by hand).
   void apply_boundaries();
 
+  /// The static pressure p = p_m + rho (g - a_frame).x (fields().p holds the modified
+  /// pressure p_m; see gas_solver.cpp), ghost cells included [Pa].
+  Field static_pressure() const;
+  /// g - a_frame at the current time [m/s^2].
+  std::array<double, 3> body_acceleration() const;
+
   /// Throws GasNotConverged if any field is non-finite (names field, cell, step).
   void check_finite() const;
 
@@ -85,6 +91,7 @@ class GasSolver {
   double solve_pressure_correction(double dt, int& sweeps);
   void update_ghosts();
   void update_eddy_viscosity();
+  double outlet_modified_pressure(Face face, int ia, int ib, double pressure) const;
 
   Grid m_grid;
   GasSettings m_settings;

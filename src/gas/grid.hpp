@@ -54,8 +54,12 @@ inline Field make_field(const Grid& g, double value = 0.0) {
 
 /// The six faces of the box, in the order x_min, x_max, y_min, y_max, z_min, z_max.
 enum class Face : int { x_min = 0, x_max = 1, y_min = 2, y_max = 3, z_min = 4, z_max = 5 };
-inline constexpr int face_axis(Face f) { return static_cast<int>(f) / 2; }
-inline constexpr bool face_is_max(Face f) { return static_cast<int>(f) % 2 == 1; }
+inline constexpr int face_axis(Face f) {
+  return static_cast<int>(f) / 2;
+}
+inline constexpr bool face_is_max(Face f) {
+  return static_cast<int>(f) % 2 == 1;
+}
 inline constexpr const char* face_name(Face f) {
   constexpr const char* names[] = {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"};
   return names[static_cast<int>(f)];

@@ -16,8 +16,14 @@ namespace pollen::gas {
 struct SevenPointSystem {
   Field a_p, a_e, a_w, a_n, a_s, a_t, a_b, b;
   explicit SevenPointSystem(const Grid& g)
-      : a_p(make_field(g, 1.0)), a_e(make_field(g)), a_w(make_field(g)), a_n(make_field(g)),
-        a_s(make_field(g)), a_t(make_field(g)), a_b(make_field(g)), b(make_field(g)) {}
+      : a_p(make_field(g, 1.0)),
+        a_e(make_field(g)),
+        a_w(make_field(g)),
+        a_n(make_field(g)),
+        a_s(make_field(g)),
+        a_t(make_field(g)),
+        a_b(make_field(g)),
+        b(make_field(g)) {}
 };
 
 struct SorSettings {
@@ -25,7 +31,7 @@ struct SorSettings {
   double relative_tolerance = 1e-6;  // stop when residual <= relative * initial residual ...
   double absolute_tolerance = 0.0;   // ... or residual <= absolute
   int max_iterations = 10000;
-  int check_every = 10;              // residual evaluated every this many sweeps
+  int check_every = 10;  // residual evaluated every this many sweeps
 };
 
 struct SorResult {

@@ -1,0 +1,118 @@
+// The paper's box without particles (cases/gas/paper_box.toml): the features the paper reports
+// for the gas flow (Table 2 and Figs. 3-4 of "Investigation of the Dispersion Behavior of
+// Inertial Particles within Accelerated Domain"; ../shared/CASE.md) and mass conservation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tests/gas_support.hpp"
+
+namespace pollen {
+namespace {
+
+class GasPaperBox : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    // Converged tighter than the shipped case (1e-6) so that the global balance can be held
+    // to 1e-10 below.
+    run_ = new test::GasRun(test::run_steady(test::shipped_case("cases/gas/paper_box.toml"),
+                                             {"gas.solver.tolerance=1e-9"}));
+  }
+  static void TearDownTestSuite() { delete run_; }
+  static double u(int axis, double x, double y, double z) {
+    const auto& f = run_->solver->fields();
+    return gas::sample(run_->config.grid, f.velocity(axis), axis, {x, y, z});
+  }
+  static test::GasRun* run_;
+};
+test::GasRun* GasPaperBox::run_ = nullptr;
+
+TEST_F(GasPaperBox, Converges) {
+  ASSERT_TRUE(run_->converged);
+  std::printf("paper box: %d SIMPLE iterations\n", run_->iterations);
+}
+
+// Issue 3, item 4: inflow equals outflow to 1e-10 relative, and no cell's divergence exceeds
+// 1e-10 of the inflow (the converged state; the continuity residual is 1e-9 before the last
+// correction).
+TEST_F(GasPaperBox, MassIsConserved) {
+  const auto& s = *run_->solver;
+  double in = 0.0, out = 0.0;
+  for (std::size_t p = 0; p < s.boundaries().patches.size(); ++p) {
+    const double q = s.patch_outflow(p);
+    (q < 0.0 ? in : out) += std::abs(q);
+  }
+  EXPECT_NEAR(in, 0.024 * 0.024 * 1.0, 1e-15);  // the exact inlet area x 1 m/s
+  EXPECT_LT(std::abs(out - in) / in, 1e-10);
+  EXPECT_LT(s.max_cell_divergence(), 1e-10);
+}
+
+// CASE.md: mean outlet velocity 2.0 m/s (5.76e-4 m^3/s through 2 x 144 mm^2); for Case 2 the
+// box is symmetric about x = 0.1 m, so each outlet carries half, within 1 %.
+TEST_F(GasPaperBox, MeanOutletVelocityIsTwoMetresPerSecond) {
+  const auto& s = *run_->solver;
+  for (std::size_t p = 0; p < s.boundaries().patches.size(); ++p) {
+    const auto& patch = s.boundaries().patches[p];
+    if (patch.kind != gas::PatchKind::outlet) continue;
+    const double area = (patch.hi[0] - patch.lo[0]) * (patch.hi[1] - patch.lo[1]);
+    const double mean = s.patch_outflow(p) / area;
+    std::printf("outlet %s: mean velocity %.5f m/s\n", patch.name.c_str(), mean);
+    EXPECT_NEAR(mean, 2.0, 0.02) << patch.name;
+  }
+}
+
+// The jet reaches the floor: downward along its axis down to one cell above the floor, and
+// a stagnation point on the floor under the inlet (the floor-parallel velocity changes sign
+// there, flowing away on both sides).
+TEST_F(GasPaperBox, JetReachesTheFloorAndTurns) {
+  const double y = 0.04;
+  for (double z = 0.07; z >= 0.006; z -= 0.008)
+    EXPECT_LT(u(2, 0.10, y, z), -0.05) << "w on the jet axis at z = " << z;
+  const double z_floor = 0.002;  // first cell centre
+  EXPECT_LT(u(0, 0.08, y, z_floor), -0.05);
+  EXPECT_GT(u(0, 0.12, y, z_floor), 0.05);
+  EXPECT_LT(std::abs(u(0, 0.10, y, z_floor)), 0.05 * std::abs(u(0, 0.08, y, z_floor)) + 1e-3);
+}
+
+// Two counter-rotating recirculations either side of the jet in the XZ plane y = 0.04: on a
+// vertical line through each half the horizontal velocity flows away from the jet near the
+// floor and back towards it higher up, and the circulation (the integral of the vorticity
+// omega_y = du/dz - dw/dx over the half plane, i.e. the line integral of u around it) has
+// opposite signs in the two halves.
+TEST_F(GasPaperBox, TwoCounterRotatingRecirculations) {
+  const double y = 0.04;
+  for (double x : {0.05, 0.15}) {
+    const double away = x < 0.1 ? -1.0 : 1.0;
+    double low = 0.0, high = 0.0;
+    for (double z = 0.002; z < 0.079; z += 0.002) {
+      const double ux = away * u(0, x, y, z);
+      if (z < 0.04) low = std::max(low, ux);
+      if (z > 0.04) high = std::min(high, ux);
+    }
+    EXPECT_GT(low, 0.05) << "outward flow near the floor at x = " << x;
+    EXPECT_LT(high, -0.01) << "return flow above at x = " << x;
+  }
+  // Circulation around each half: the boundary of [x0, x1] x [0, 0.08], counter-clockwise
+  // in the (x, z) plane; the walls contribute nothing (no slip), so take it just inside.
+  auto circulation = [&](double x0, double x1) {
+    const double e = 0.002, n = 200;
+    double c = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double s = (i + 0.5) / n;
+      const double x = x0 + (x1 - x0) * s, z = e + (0.08 - 2 * e) * s;
+      c += u(0, x, y, e) * (x1 - x0) / n;         // bottom, +x
+      c += u(2, x1, y, z) * (0.08 - 2 * e) / n;   // right side, +z
+      c -= u(0, x, y, 0.08 - e) * (x1 - x0) / n;  // top, -x
+      c -= u(2, x0, y, z) * (0.08 - 2 * e) / n;   // left side, -z
+    }
+    return c;
+  };
+  const double left = circulation(0.002, 0.1), right = circulation(0.1, 0.198);
+  std::printf("circulation in the plane y = 0.04: left %.5f, right %.5f m^2/s\n", left, right);
+  EXPECT_LT(left * right, 0.0);
+  EXPECT_GT(std::abs(left), 1e-3);
+  EXPECT_GT(std::abs(right), 1e-3);
+}
+
+}  // namespace
+}  // namespace pollen

@@ -1,0 +1,92 @@
+// Laminar flow in a square duct: the fully developed axial velocity against the analytic
+// series solution (White, Viscous Fluid Flow, 3rd ed. 2006, Eq. 3-48; Shah & London 1978):
+//   u(y, z) = 16 a^2 G / (mu pi^3) sum_{i = 1, 3, 5, ...} (-1)^((i-1)/2)
+//             [1 - cosh(i pi z / 2a) / cosh(i pi / 2)] cos(i pi y / 2a) / i^3
+// on -a <= y, z <= a. Compared as u / u_mean, so G and mu drop out; the discrete mean is the
+// inlet velocity exactly (mass conservation). Re = U D / nu = 100 on a 20 x 20 cross-section;
+// the hydrodynamic entrance length of a square duct is about 0.09 Re D = 9 D (Shah & London
+// 1978), so the profile is taken at 15 D of an 18 D duct, 3 D before the outlet.
+// Tolerance: relative L2 error under 1 % (the issue's bound).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tests/gas_support.hpp"
+
+namespace pollen {
+namespace {
+
+// The series above without its prefactor, for the unit half-width a = 1.
+double duct_shape(double y, double z) {
+  const double pi = 3.141592653589793;
+  double s = 0.0;
+  for (int i = 1; i < 200; i += 2) {
+    const double sign = ((i - 1) / 2) % 2 == 0 ? 1.0 : -1.0;
+    s += sign * (1.0 - std::cosh(i * pi * z / 2.0) / std::cosh(i * pi / 2.0)) *
+         std::cos(i * pi * y / 2.0) / (i * i * i);
+  }
+  return s;
+}
+
+TEST(GasDuct, LaminarFullyDevelopedProfileMatchesSeries) {
+  const double side = 0.01, length = 18 * side, speed = 0.1;
+  CaseFile file = CaseFile::parse(R"(
+[grid]
+cells = [72, 20, 20]
+size = [0.18, 0.01, 0.01]
+[gas]
+density = 1.0
+viscosity = 1.0e-5
+turbulence = "laminar"
+max_iterations = 5000
+[gas.solver]
+tolerance = 1e-7
+[body]
+gravity = [0.0, 0.0, 0.0]
+[patches.inlet]
+type = "inlet"
+face = "x_min"
+centre = [0.0, 0.005, 0.005]
+size = [0.01, 0.01]
+speed = 0.1
+[patches.outlet]
+type = "outlet"
+face = "x_max"
+centre = [0.18, 0.005, 0.005]
+size = [0.01, 0.01]
+)",
+                                  "square_duct");
+  test::GasRun run = test::run_steady(std::move(file));
+  ASSERT_TRUE(run.converged);
+  const auto& g = run.config.grid;
+  ASSERT_NEAR(g.size[0], length, 1e-15);
+  const int face = static_cast<int>(std::lround(15 * side / g.dx()));
+  // Analytic mean of the shape over the square, by the same series integrated exactly:
+  // mean = (1/4) int int shape = sum (-1)^.. [..] ... evaluated here by fine quadrature.
+  const int q = 400;
+  double mean = 0.0;
+  for (int a = 0; a < q; ++a)
+    for (int b = 0; b < q; ++b)
+      mean += duct_shape(-1.0 + (a + 0.5) * 2.0 / q, -1.0 + (b + 0.5) * 2.0 / q);
+  mean /= double(q) * q;
+  double err2 = 0.0, ref2 = 0.0, discrete_mean = 0.0;
+  for (int k = 1; k <= g.nz(); ++k)
+    for (int j = 1; j <= g.ny(); ++j) {
+      const double y = ((j - 0.5) * g.dy() - 0.5 * side) / (0.5 * side);
+      const double z = ((k - 0.5) * g.dz() - 0.5 * side) / (0.5 * side);
+      const double u = run.solver->fields().u[g.index(face, j, k)] / speed;
+      const double u_ref = duct_shape(y, z) / mean;
+      err2 += (u - u_ref) * (u - u_ref);
+      ref2 += u_ref * u_ref;
+      discrete_mean += u;
+    }
+  discrete_mean /= g.ny() * g.nz();
+  const double l2 = std::sqrt(err2 / ref2);
+  std::printf("square duct, Re = 100, x = 15 D: relative L2 error %.4f (mean u / U %.12f)\n", l2,
+              discrete_mean);
+  EXPECT_NEAR(discrete_mean, 1.0, 1e-6);  // mass conservation through the section
+  EXPECT_LT(l2, 0.01);
+}
+
+}  // namespace
+}  // namespace pollen

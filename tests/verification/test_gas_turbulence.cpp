@@ -1,0 +1,135 @@
+// k-epsilon verification.
+// 1. Decaying homogeneous turbulence: with no mean flow the model reduces to
+//    dk/dt = -epsilon, d(epsilon)/dt = -C_eps2 epsilon^2 / k, whose exact solution is
+//    k = k0 (1 + t / tau)^(-n), n = 1 / (C_eps2 - 1), tau = n k0 / epsilon0 (e.g. Pope,
+//    Turbulent Flows 2000, Sec. 10.4). Tolerance 1e-3 relative (the issue's), with an implicit
+//    Euler step of tau / 5000 whose first-order error is about 1e-4.
+// 2. A turbulent channel developed over 60 half-heights: the wall-adjacent velocity follows
+//    the log law u+ = ln(E y+) / kappa (Launder & Spalding 1974) with the friction velocity
+//    from the exact force balance of developed channel flow, tau_w = -(dp/dx) h.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "src/gas/wall_function.hpp"
+#include "tests/gas_support.hpp"
+
+namespace pollen {
+namespace {
+
+TEST(GasKEpsilon, DecayingTurbulenceFollowsExactSolution) {
+  CaseFile file = CaseFile::parse(R"(
+[grid]
+cells = [1, 1, 1]
+size = [0.1, 0.1, 0.1]
+[gas]
+density = 1.2
+viscosity = 1.8e-5
+turbulence = "k-epsilon"
+mode = "transient"
+dt = 1.0
+end_time = 1.0
+[gas.solver]
+tolerance = 1e-12
+relax_turbulence = 1.0
+[body]
+gravity = [0.0, 0.0, 0.0]
+[walls.x_min]
+type = "slip"
+[walls.x_max]
+type = "slip"
+[walls.y_min]
+type = "slip"
+[walls.y_max]
+type = "slip"
+[walls.z_min]
+type = "slip"
+[walls.z_max]
+type = "slip"
+)",
+                                  "decaying_turbulence");
+  test::GasRun run = test::make_gas_run(std::move(file));
+  gas::GasSolver& s = *run.solver;
+  const double k0 = 0.1, e0 = 0.05;
+  std::fill(s.fields().k.begin(), s.fields().k.end(), k0);
+  std::fill(s.fields().epsilon.begin(), s.fields().epsilon.end(), e0);
+  s.apply_boundaries();
+  const double c2 = s.settings().k_eps.c_eps2, n = 1.0 / (c2 - 1.0), tau = n * k0 / e0;
+  const double dt = tau / 5000.0;
+  const std::size_t c = run.config.grid.index(1, 1, 1);
+  double worst = 0.0;
+  for (int step = 1; step <= 10000; ++step) {  // to t = 2 tau
+    s.step(dt);
+    const double t = step * dt;
+    const double k_exact = k0 * std::pow(1.0 + t / tau, -n);
+    worst = std::max(worst, std::abs(s.fields().k[c] / k_exact - 1.0));
+  }
+  std::printf("decaying turbulence to t = 2 tau: largest relative error of k %.2e\n", worst);
+  EXPECT_LT(worst, 1e-3);
+}
+
+TEST(GasKEpsilon, ChannelWallCellFollowsLogLaw) {
+  // A plane channel (one cell thick in z, slip z walls) 2h = 20 mm high and 60 h long,
+  // bulk 10 m/s: Re_2h = 13,000. Uniform inlet; developed flow over the last third.
+  CaseFile file = CaseFile::parse(R"(
+[grid]
+cells = [150, 10, 1]
+size = [0.6, 0.02, 0.004]
+[gas]
+density = 1.2
+viscosity = 1.8e-5
+turbulence = "k-epsilon"
+max_iterations = 20000
+[gas.solver]
+tolerance = 1e-7
+[body]
+gravity = [0.0, 0.0, 0.0]
+[walls.z_min]
+type = "slip"
+[walls.z_max]
+type = "slip"
+[patches.inlet]
+type = "inlet"
+face = "x_min"
+centre = [0.0, 0.01, 0.002]
+size = [0.02, 0.004]
+speed = 10.0
+turbulence_intensity = 0.05
+length_scale = 0.0014
+[patches.outlet]
+type = "outlet"
+face = "x_max"
+centre = [0.6, 0.01, 0.002]
+size = [0.02, 0.004]
+)",
+                                  "channel");
+  test::GasRun run = test::run_steady(std::move(file));
+  ASSERT_TRUE(run.converged);
+  const auto& g = run.config.grid;
+  const auto& f = run.solver->fields();
+  const auto& kc = run.solver->settings().k_eps;
+  const double nu = 1.8e-5 / 1.2, h = 0.01, y_p = 0.5 * g.dy();
+  // Pressure gradient over x in [0.45, 0.55] m (cell centres), mean over the cross-section.
+  auto mean_p = [&](int i) {
+    double s = 0.0;
+    for (int j = 1; j <= g.ny(); ++j) s += f.p[g.index(i, j, 1)];
+    return s / g.ny();
+  };
+  const int i1 = static_cast<int>(0.45 / g.dx()) + 1, i2 = static_cast<int>(0.55 / g.dx()) + 1;
+  const double dpdx = (mean_p(i2) - mean_p(i1)) / ((i2 - i1) * g.dx());
+  const double u_tau = std::sqrt(-dpdx * h / 1.2);
+  const int i = (i1 + i2) / 2;
+  const double u_p = 0.5 * (f.u[g.index(i, 1, 1)] + f.u[g.index(i - 1, 1, 1)]);
+  const double y_plus = u_tau * y_p / nu;
+  const double u_plus_log = std::log(kc.wall_e * y_plus) / kc.kappa;
+  std::printf("channel: u_tau %.4f m/s (force balance), y+ %.1f, u+ %.3f, log law %.3f\n", u_tau,
+              y_plus, u_p / u_tau, u_plus_log);
+  EXPECT_GT(y_plus, gas::kLogLayerStart);  // the wall cell is in the log layer
+  // Tolerance 3 %: the wall function fixes u+ against u_tau = C_mu^(1/4) k^(1/2); the force
+  // balance gives u_tau independently, so the two agree only as well as k is in local
+  // equilibrium (production = dissipation) in the wall cell.
+  EXPECT_NEAR(u_p / u_tau, u_plus_log, 0.03 * u_plus_log);
+}
+
+}  // namespace
+}  // namespace pollen
