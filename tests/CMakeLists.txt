@@ -36,4 +36,5 @@ pollen_test(test_gas_verification LABEL gas SOURCES
   verification/test_gas_cavity.cpp
   verification/test_gas_duct.cpp
   verification/test_gas_turbulence.cpp
-  verification/test_gas_box.cpp)
+  verification/test_gas_box.cpp
+  verification/test_gas_steps.cpp)

@@ -62,10 +62,11 @@ GasCase read_gas_case(CaseFile& f) {
            "expected \"ambient\" (outlets vent to still air in the lab) or \"box_frame\"");
   s.outlet_in_box_frame = outlet == "box_frame";
   const std::string mode = f.string("gas.mode", "steady");
+  // Read in both modes, so that --set gas.mode="transient" works on a steady case file.
+  c.max_iterations =
+      static_cast<int>(f.integer("gas.max_iterations", c.max_iterations, 1, 100000000));
   if (mode == "steady") {
     c.mode = RunMode::steady;
-    c.max_iterations =
-        static_cast<int>(f.integer("gas.max_iterations", c.max_iterations, 1, 100000000));
   } else if (mode == "transient") {
     c.mode = RunMode::transient;
     c.dt = f.number("gas.dt", std::nullopt, 1e-12, 1e6);

@@ -30,32 +30,7 @@ double duct_shape(double y, double z) {
 
 TEST(GasDuct, LaminarFullyDevelopedProfileMatchesSeries) {
   const double side = 0.01, length = 18 * side, speed = 0.1;
-  CaseFile file = CaseFile::parse(R"(
-[grid]
-cells = [72, 20, 20]
-size = [0.18, 0.01, 0.01]
-[gas]
-density = 1.0
-viscosity = 1.0e-5
-turbulence = "laminar"
-max_iterations = 5000
-[gas.solver]
-tolerance = 1e-7
-[body]
-gravity = [0.0, 0.0, 0.0]
-[patches.inlet]
-type = "inlet"
-face = "x_min"
-centre = [0.0, 0.005, 0.005]
-size = [0.01, 0.01]
-speed = 0.1
-[patches.outlet]
-type = "outlet"
-face = "x_max"
-centre = [0.18, 0.005, 0.005]
-size = [0.01, 0.01]
-)",
-                                  "square_duct");
+  CaseFile file = test::shipped_case("cases/verification/square_duct.toml");
   test::GasRun run = test::run_steady(std::move(file));
   ASSERT_TRUE(run.converged);
   const auto& g = run.config.grid;

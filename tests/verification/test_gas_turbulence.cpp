@@ -71,38 +71,7 @@ type = "slip"
 TEST(GasKEpsilon, ChannelWallCellFollowsLogLaw) {
   // A plane channel (one cell thick in z, slip z walls) 2h = 20 mm high and 60 h long,
   // bulk 10 m/s: Re_2h = 13,000. Uniform inlet; developed flow over the last third.
-  CaseFile file = CaseFile::parse(R"(
-[grid]
-cells = [150, 10, 1]
-size = [0.6, 0.02, 0.004]
-[gas]
-density = 1.2
-viscosity = 1.8e-5
-turbulence = "k-epsilon"
-max_iterations = 20000
-[gas.solver]
-tolerance = 1e-7
-[body]
-gravity = [0.0, 0.0, 0.0]
-[walls.z_min]
-type = "slip"
-[walls.z_max]
-type = "slip"
-[patches.inlet]
-type = "inlet"
-face = "x_min"
-centre = [0.0, 0.01, 0.002]
-size = [0.02, 0.004]
-speed = 10.0
-turbulence_intensity = 0.05
-length_scale = 0.0014
-[patches.outlet]
-type = "outlet"
-face = "x_max"
-centre = [0.6, 0.01, 0.002]
-size = [0.02, 0.004]
-)",
-                                  "channel");
+  CaseFile file = test::shipped_case("cases/verification/channel_log_law.toml");
   test::GasRun run = test::run_steady(std::move(file));
   ASSERT_TRUE(run.converged);
   const auto& g = run.config.grid;
