@@ -39,7 +39,7 @@ struct GasSettings {
 
   // SIMPLE (Patankar & Spalding 1972): under-relaxation and convergence per step.
   bool simplec = true;  // SIMPLEC (Van Doormaal & Raithby 1984); false: SIMPLE
-  double relax_velocity = 0.8;
+  double relax_velocity = 0.9;
   double relax_pressure = 1.0;  // SIMPLE needs about 1 - relax_velocity
   double relax_turbulence = 0.7;
   double tolerance = 1e-6;        // normalised continuity and momentum residuals

@@ -35,6 +35,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "kernels/gas/red_black_sor.hpp"
@@ -221,11 +222,14 @@ void RedBlackSor::iterate(Field& x, double omega, int iterations) const {
   for (int it = 0; it < iterations; ++it) iterate_once(rs, m_system, pk, x.data(), omega, blocks);
 }
 
-SorResult RedBlackSor::solve(Field& x, const SorSettings& settings) const {
-  const RowSpace rs(m_grid);
+// The convergence loop; iterate(x, omega, n) runs n iterations.
+template <class Iterate>
+SorResult solve_with(const Grid& grid, const SevenPointSystem& system, Field& x,
+                     const SorSettings& settings, Iterate&& iterate) {
+  const RowSpace rs(grid);
   std::vector<double> per_row;
   SorResult result;
-  result.initial_residual = residual_with(rs, m_system, x.data(), per_row);
+  result.initial_residual = residual_with(rs, system, x.data(), per_row);
   const double target =
       std::max(settings.relative_tolerance * result.initial_residual, settings.absolute_tolerance);
   result.residual = result.initial_residual;
@@ -235,15 +239,21 @@ SorResult RedBlackSor::solve(Field& x, const SorSettings& settings) const {
     const int n = std::min(check_every, settings.max_iterations - result.iterations);
     iterate(x, settings.omega, n);
     result.iterations += n;
-    result.residual = residual_with(rs, m_system, x.data(), per_row);
+    result.residual = residual_with(rs, system, x.data(), per_row);
     result.converged = result.residual <= target;
   }
   return result;
 }
 
+SorResult RedBlackSor::solve(Field& x, const SorSettings& settings) const {
+  return solve_with(m_grid, m_system, x, settings,
+                    [&](Field& y, double omega, int n) { iterate(y, omega, n); });
+}
+
 void sor_iterate(const Grid& grid, const SevenPointSystem& system, Field& x, double omega,
                  int iterations) {
-  RedBlackSor(grid, system).iterate(x, omega, iterations);
+  // Packing costs about one iteration; not worth it for one or two.
+  RedBlackSor(grid, system, iterations > 2).iterate(x, omega, iterations);
 }
 
 double residual_l1(const Grid& grid, const SevenPointSystem& system, const Field& x) {
@@ -253,7 +263,17 @@ double residual_l1(const Grid& grid, const SevenPointSystem& system, const Field
 
 SorResult solve_red_black_sor(const Grid& grid, const SevenPointSystem& system, Field& x,
                               const SorSettings& settings) {
-  return RedBlackSor(grid, system).solve(x, settings);
+  // Up to the first residual check on the padded arrays; only a solve that goes on packs
+  // (about one iteration's cost). Both kernels give the same bits, so the switch does not
+  // change the result. Loose tolerances (the momentum solves) often stop at the first check.
+  const RedBlackSor unpacked(grid, system, false);
+  std::optional<RedBlackSor> packed;
+  int batches = 0;
+  return solve_with(grid, system, x, settings, [&](Field& y, double omega, int n) {
+    if (batches++ == 0) return unpacked.iterate(y, omega, n);
+    if (!packed) packed.emplace(grid, system, true);
+    packed->iterate(y, omega, n);
+  });
 }
 
 }  // namespace pollen::gas

@@ -66,6 +66,7 @@ class RedBlackSor {
 };
 
 /// Solves in place; x holds the initial guess. Bitwise the same result for any thread count.
+/// Runs up to the first residual check unpacked and packs only if the solve goes on.
 SorResult solve_red_black_sor(const Grid& grid, const SevenPointSystem& system, Field& x,
                               const SorSettings& settings);
 

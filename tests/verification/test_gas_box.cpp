@@ -10,24 +10,16 @@
 namespace pollen {
 namespace {
 
-class GasPaperBox : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    // Converged tighter than the shipped case (1e-6) so that the global balance can be held
-    // to 1e-10 below.
-    run_ = new test::GasRun(test::run_steady(test::shipped_case("cases/gas/paper_box.toml"),
-                                             {"gas.solver.tolerance=1e-9"}));
-  }
-  static void TearDownTestSuite() { delete run_; }
-  static double u(int axis, double x, double y, double z) {
-    const auto& f = run_->solver->fields();
-    return gas::sample(run_->config.grid, f.velocity(axis), axis, {x, y, z});
-  }
-  static test::GasRun* run_;
-};
-test::GasRun* GasPaperBox::run_ = nullptr;
+// One steady solution (about half a minute on 2 cores) checked for everything below, in one
+// test so that CTest's one process per test computes it once.
+test::GasRun* run_ = nullptr;
 
-TEST_F(GasPaperBox, Converges) {
+double u(int axis, double x, double y, double z) {
+  const auto& f = run_->solver->fields();
+  return gas::sample(run_->config.grid, f.velocity(axis), axis, {x, y, z});
+}
+
+void check_Converges() {
   ASSERT_TRUE(run_->converged);
   std::printf("paper box: %d SIMPLE iterations\n", run_->iterations);
 }
@@ -35,7 +27,7 @@ TEST_F(GasPaperBox, Converges) {
 // Issue 3, item 4: inflow equals outflow to 1e-10 relative, and no cell's divergence exceeds
 // 1e-10 of the inflow (the converged state; the continuity residual is 1e-9 before the last
 // correction).
-TEST_F(GasPaperBox, MassIsConserved) {
+void check_MassIsConserved() {
   const auto& s = *run_->solver;
   double in = 0.0, out = 0.0;
   for (std::size_t p = 0; p < s.boundaries().patches.size(); ++p) {
@@ -49,7 +41,7 @@ TEST_F(GasPaperBox, MassIsConserved) {
 
 // CASE.md: mean outlet velocity 2.0 m/s (5.76e-4 m^3/s through 2 x 144 mm^2); for Case 2 the
 // box is symmetric about x = 0.1 m, so each outlet carries half, within 1 %.
-TEST_F(GasPaperBox, MeanOutletVelocityIsTwoMetresPerSecond) {
+void check_MeanOutletVelocityIsTwoMetresPerSecond() {
   const auto& s = *run_->solver;
   for (std::size_t p = 0; p < s.boundaries().patches.size(); ++p) {
     const auto& patch = s.boundaries().patches[p];
@@ -64,7 +56,7 @@ TEST_F(GasPaperBox, MeanOutletVelocityIsTwoMetresPerSecond) {
 // The jet reaches the floor: downward along its axis down to one cell above the floor, and
 // a stagnation point on the floor under the inlet (the floor-parallel velocity changes sign
 // there, flowing away on both sides).
-TEST_F(GasPaperBox, JetReachesTheFloorAndTurns) {
+void check_JetReachesTheFloorAndTurns() {
   const double y = 0.04;
   for (double z = 0.07; z >= 0.006; z -= 0.008)
     EXPECT_LT(u(2, 0.10, y, z), -0.05) << "w on the jet axis at z = " << z;
@@ -79,7 +71,7 @@ TEST_F(GasPaperBox, JetReachesTheFloorAndTurns) {
 // floor and back towards it higher up, and the circulation (the integral of the vorticity
 // omega_y = du/dz - dw/dx over the half plane, i.e. the line integral of u around it) has
 // opposite signs in the two halves.
-TEST_F(GasPaperBox, TwoCounterRotatingRecirculations) {
+void check_TwoCounterRotatingRecirculations() {
   const double y = 0.04;
   for (double x : {0.05, 0.15}) {
     const double away = x < 0.1 ? -1.0 : 1.0;
@@ -112,6 +104,33 @@ TEST_F(GasPaperBox, TwoCounterRotatingRecirculations) {
   EXPECT_LT(left * right, 0.0);
   EXPECT_GT(std::abs(left), 1e-3);
   EXPECT_GT(std::abs(right), 1e-3);
+}
+
+TEST(GasPaperBox, FlowFeaturesAndMassBalance) {
+  // Converged tighter than the shipped case (1e-6) so that the global balance can be held to
+  // 1e-10.
+  test::GasRun run = test::run_steady(test::shipped_case("cases/gas/paper_box.toml"),
+                                      {"gas.solver.tolerance=1e-9"});
+  run_ = &run;
+  check_Converges();
+  if (!run.converged) return;
+  {
+    SCOPED_TRACE("MassIsConserved");
+    check_MassIsConserved();
+  }
+  {
+    SCOPED_TRACE("MeanOutletVelocityIsTwoMetresPerSecond");
+    check_MeanOutletVelocityIsTwoMetresPerSecond();
+  }
+  {
+    SCOPED_TRACE("JetReachesTheFloorAndTurns");
+    check_JetReachesTheFloorAndTurns();
+  }
+  {
+    SCOPED_TRACE("TwoCounterRotatingRecirculations");
+    check_TwoCounterRotatingRecirculations();
+  }
+  run_ = nullptr;
 }
 
 }  // namespace
