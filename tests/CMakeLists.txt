@@ -38,3 +38,4 @@ pollen_test(test_gas_verification LABEL gas SOURCES
   verification/test_gas_turbulence.cpp
   verification/test_gas_box.cpp
   verification/test_gas_steps.cpp)
+pollen_test(test_coupling_drag LABEL coupling SOURCES unit/test_drag.cpp)
