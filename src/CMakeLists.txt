@@ -20,6 +20,9 @@ add_library(pollen_core STATIC
   gas/k_epsilon.cpp
   gas/gas_case.cpp
   util/write_text.cpp
+  coupling/particle_deposit.cpp
+  coupling/coupled_system.cpp
+  coupling/coupled_case.cpp
   util/state_hash.cpp
   util/peak_rss.cpp
 )
@@ -33,6 +36,7 @@ add_executable(pollen
   cli/bench_dem_command.cpp
   cli/run_command.cpp
   cli/gas_run_command.cpp
+  cli/coupled_run_command.cpp
 )
 target_link_libraries(pollen PRIVATE pollen_core CLI11::CLI11 fmt::fmt)
 target_compile_options(pollen PRIVATE -Wall -Wextra)

@@ -11,7 +11,9 @@
 #include <filesystem>
 #include <memory>
 
+#include "src/cli/coupled_run_command.hpp"
 #include "src/cli/gas_run_command.hpp"
+#include "src/coupling/coupled_case.hpp"
 #include "src/gas/gas_case.hpp"
 #include "src/io/dem_case.hpp"
 #include "src/util/peak_rss.hpp"
@@ -53,8 +55,11 @@ void run_case(const RunOptions& o) {
   const std::filesystem::path out =
       o.out.empty() ? std::filesystem::path("runs") / std::filesystem::path(o.case_path).stem()
                     : std::filesystem::path(o.out);
-  if (CaseFile gas_file = load_overridden(o); is_gas_only(gas_file)) {
-    run_gas_case(gas_file, out, threads);
+  if (CaseFile file = load_overridden(o); is_gas_only(file)) {
+    run_gas_case(file, out, threads);
+    return;
+  } else if (coupling::is_coupled_case(file)) {
+    run_coupled_case(file, out, threads);
     return;
   }
   DemCase c;
@@ -135,6 +140,16 @@ void add_run_commands(CLI::App& app) {
       f.reject_unknown_keys();
       fmt::print("{}: ok (gas only, {} cells, {} patches, {} probe lines)\n", c->case_path,
                  g.grid.interior_cells(), g.boundaries.patches.size(), g.probes.size());
+      return;
+    }
+    if (CaseFile f = load_overridden(*c); coupling::is_coupled_case(f)) {
+      const auto cc = coupling::read_coupled_case(f);
+      f.reject_unknown_keys();
+      fmt::print(
+          "{}: ok (CFD-DEM: {} gas cells, {} DEM steps per gas step, dt = {:.4g} s, "
+          "Tsuji bound {:.4g} s)\n",
+          c->case_path, cc.gas.grid.interior_cells(), cc.coupling.dem_steps_per_gas_step,
+          cc.dem.config.dt, cc.dem.dt_tsuji);
       return;
     }
     DemCase dem;

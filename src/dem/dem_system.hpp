@@ -35,6 +35,8 @@ class DemSystem {
     integrate();
   }
   void prepare_neighbours();
+  /// Whether the next prepare_neighbours() re-sorts (so a removal then costs nothing extra).
+  bool rebuild_due() const { return m_force_rebuild || m_moved_bound > 0.5 * m_config.skin; }
   void compute_forces();
   void integrate();
 

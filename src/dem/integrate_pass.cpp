@@ -12,7 +12,10 @@
 
 namespace pollen {
 
-double integrate_pass(ParticleStore& p, const Vec3<double>& g, double dt) {
+namespace {
+
+template <bool kFluid>
+double integrate(ParticleStore& p, const Vec3<double>& g, double dt) {
   constexpr std::size_t W = simd::kWidth;
   const std::size_t n = p.size();
   const std::size_t blocks = (n + W - 1) / W;  // split on batch boundaries only
@@ -22,9 +25,15 @@ double integrate_pass(ParticleStore& p, const Vec3<double>& g, double dt) {
         simd::for_each_lane(r.begin() * W, std::min(r.end() * W, n), [&](auto lane) {
           using T = decltype(lane.load(p.x.data()));
           const T inv_m = lane.load(p.inv_mass.data());
-          const T vx = kick(lane.load(p.vx.data()), lane.load(p.fx.data()), inv_m, T(g.x), dt);
-          const T vy = kick(lane.load(p.vy.data()), lane.load(p.fy.data()), inv_m, T(g.y), dt);
-          const T vz = kick(lane.load(p.vz.data()), lane.load(p.fz.data()), inv_m, T(g.z), dt);
+          T fx = lane.load(p.fx.data()), fy = lane.load(p.fy.data()), fz = lane.load(p.fz.data());
+          if constexpr (kFluid) {  // contact + fluid force
+            fx = fx + lane.load(p.ffx.data());
+            fy = fy + lane.load(p.ffy.data());
+            fz = fz + lane.load(p.ffz.data());
+          }
+          const T vx = kick(lane.load(p.vx.data()), fx, inv_m, T(g.x), dt);
+          const T vy = kick(lane.load(p.vy.data()), fy, inv_m, T(g.y), dt);
+          const T vz = kick(lane.load(p.vz.data()), fz, inv_m, T(g.z), dt);
           lane.store(p.vx.data(), vx);
           lane.store(p.vy.data(), vy);
           lane.store(p.vz.data(), vz);
@@ -50,6 +59,12 @@ double integrate_pass(ParticleStore& p, const Vec3<double>& g, double dt) {
       },
       [](double a, double b) { return std::max(a, b); });
   return std::sqrt(max_speed2);
+}
+
+}  // namespace
+
+double integrate_pass(ParticleStore& p, const Vec3<double>& g, double dt) {
+  return p.has_fluid_force ? integrate<true>(p, g, dt) : integrate<false>(p, g, dt);
 }
 
 }  // namespace pollen

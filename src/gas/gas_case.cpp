@@ -37,6 +37,33 @@ SorSettings read_sor(CaseFile& f, const std::string& prefix, const SorSettings& 
 
 }  // namespace
 
+// Constant (body.frame_acceleration), or piecewise linear in time
+// ([body.frame_acceleration_schedule] t = [...] with x, y, z lists of the same length, each
+// defaulting to zeros), constant beyond its ends.
+VectorSchedule read_frame_acceleration(CaseFile& f) {
+  VectorSchedule s;
+  const std::string key = "body.frame_acceleration_schedule";
+  if (!f.has(key)) {
+    s.t = {0.0};
+    s.value = {f.vec3("body.frame_acceleration", std::array<double, 3>{})};
+    return s;
+  }
+  if (f.has("body.frame_acceleration"))
+    f.fail("body.frame_acceleration", "give either a constant or " + key + ", not both");
+  const std::size_t n = f.array_length(key + ".t");
+  if (n < 1) f.fail(key + ".t", "expected a non-empty array of times [s]");
+  s.t = f.numbers(key + ".t", n);
+  for (std::size_t i = 1; i < n; ++i)
+    if (!(s.t[i] > s.t[i - 1])) f.fail(key + ".t", "times must increase strictly");
+  s.value.assign(n, {0.0, 0.0, 0.0});
+  const char* names[3] = {"x", "y", "z"};
+  for (int a = 0; a < 3; ++a) {
+    const auto v = f.numbers(key + "." + names[a], n, std::vector<double>(n, 0.0));
+    for (std::size_t i = 0; i < n; ++i) s.value[i][a] = v[i];
+  }
+  return s;
+}
+
 GasCase read_gas_case(CaseFile& f) {
   GasCase c;
   c.grid = read_grid(f);
@@ -53,8 +80,7 @@ GasCase read_gas_case(CaseFile& f) {
     f.fail("gas.turbulence", "expected \"k-epsilon\" or \"laminar\", found \"" + turbulence + "\"");
   }
   s.gravity = f.vec3("body.gravity", std::array<double, 3>{0.0, 0.0, -9.8});
-  s.frame_acceleration.t = {0.0};
-  s.frame_acceleration.value = {f.vec3("body.frame_acceleration", std::array<double, 3>{})};
+  s.frame_acceleration = read_frame_acceleration(f);
 
   const std::string outlet = f.string("gas.outlet_pressure", "ambient");
   if (outlet != "ambient" && outlet != "box_frame")

@@ -29,4 +29,8 @@ struct GasCase {
 
 GasCase read_gas_case(CaseFile& file);
 
+/// The frame acceleration: body.frame_acceleration (constant) or the piecewise-linear
+/// [body.frame_acceleration_schedule] (t, and x, y, z at those times).
+VectorSchedule read_frame_acceleration(CaseFile& file);
+
 }  // namespace pollen::gas

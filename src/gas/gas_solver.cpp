@@ -486,8 +486,12 @@ StepReport GasSolver::outer_iteration(double dt) {
   return rep;
 }
 
-StepReport GasSolver::step(double dt) {
+StepReport GasSolver::step(double dt, const Field* void_fraction) {
   m_old = m_f;
+  if (void_fraction) {
+    m_f.void_fraction = *void_fraction;
+    update_ghosts();
+  }
   StepReport rep;
   for (int it = 1; it <= m_settings.max_outer_iterations; ++it) {
     rep = outer_iteration(dt);

@@ -53,7 +53,9 @@ class GasSolver {
   /// One implicit time step of size dt: SIMPLE outer iterations until every residual is
   /// below the tolerance (or max_outer_iterations). Throws GasNotConverged naming the field,
   /// cell and step if a field turns non-finite.
-  StepReport step(double dt);
+  /// `void_fraction`, if given, becomes eps at the new time level (the old one stays for
+  /// the d(eps)/dt term).
+  StepReport step(double dt, const Field* void_fraction = nullptr);
 
   /// One steady SIMPLE iteration (no time term).
   StepReport iterate_steady();

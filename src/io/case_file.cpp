@@ -235,6 +235,12 @@ std::vector<double> CaseFile::numbers(const std::string& key, std::size_t count,
   return v;
 }
 
+std::size_t CaseFile::array_length(const std::string& key) const {
+  const toml::node* n = find(key);
+  const auto* a = n ? n->as_array() : nullptr;
+  return a ? a->size() : 0;
+}
+
 std::vector<std::string> CaseFile::table_names(const std::string& key) const {
   std::vector<std::string> names;
   const toml::node* n = find(key);

@@ -40,6 +40,8 @@ class CaseFile {
   std::vector<double> numbers(const std::string& key, std::size_t count,
                               std::optional<std::vector<double>> fallback = std::nullopt);
   bool has(const std::string& key) const;
+  /// Length of the array at `key` (0 if absent or not an array); marks nothing as read.
+  std::size_t array_length(const std::string& key) const;
   /// Names of the sub-tables under `key` (e.g. the NAMEs of [patches.NAME]) in file order;
   /// empty if `key` is absent. Marks nothing as read: each sub-table's keys still must be.
   std::vector<std::string> table_names(const std::string& key) const;

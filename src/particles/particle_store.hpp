@@ -22,6 +22,11 @@ struct ParticleStore {
   Column<float> radius;       // [m]
   Column<float> inv_mass;     // [1/kg]
   Column<std::uint32_t> id;   // stable id, survives sorting and removal
+  // Fluid force (drag, CFD-DEM coupling), held constant between gas steps [N]. Float: it is
+  // a smooth field's value, and the same float is summed into the gas (momentum balance).
+  // Present only when `has_fluid_force`: a DEM-only run carries none of its 12 B/particle.
+  Column<float> ffx, ffy, ffz;
+  bool has_fluid_force = false;
 
   std::size_t size() const { return x.size(); }
 
@@ -32,6 +37,7 @@ struct ParticleStore {
     f(radius);
     f(inv_mass);
     f(id);
+    if (has_fluid_force) f(ffx), f(ffy), f(ffz);
   }
   /// The columns that carry state across a step (forces and torques are recomputed each step
   /// before use, so a reordering need not move them).
@@ -41,6 +47,14 @@ struct ParticleStore {
     f(radius);
     f(inv_mass);
     f(id);
+    if (has_fluid_force) f(ffx), f(ffy), f(ffz);
+  }
+
+  /// Adds the fluid-force columns (zero); no-op if present.
+  void enable_fluid_force() {
+    if (has_fluid_force) return;
+    has_fluid_force = true;
+    for (auto* c : {&ffx, &ffy, &ffz}) c->assign(size(), 0.0f);
   }
 
   void resize(std::size_t n) {

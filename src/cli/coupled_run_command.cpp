@@ -1,0 +1,165 @@
+#include "src/cli/coupled_run_command.hpp"
+
+#include <fmt/format.h>
+#include <fmt/os.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "src/coupling/coupled_case.hpp"
+#include "src/coupling/coupled_system.hpp"
+#include "src/dem/layer_generator.hpp"
+#include "src/gas/probes.hpp"
+#include "src/util/peak_rss.hpp"
+#include "src/util/write_text.hpp"
+
+namespace pollen {
+
+namespace {
+
+// Messages go to the terminal and to log.txt (flushed at once: nothing lost on a crash).
+class Log {
+ public:
+  explicit Log(const std::filesystem::path& path) : m_file(std::fopen(path.c_str(), "w")) {}
+  ~Log() {
+    if (m_file) std::fclose(m_file);
+  }
+  template <class... Args>
+  void line(fmt::format_string<Args...> f, Args&&... args) {
+    const std::string s = fmt::format(f, std::forward<Args>(args)...);
+    fmt::print("{}\n", s);
+    if (m_file) fmt::print(m_file, "{}\n", s), std::fflush(m_file);
+  }
+  void file_only(const std::string& s) {
+    if (m_file) fmt::print(m_file, "{}\n", s), std::fflush(m_file);
+  }
+
+ private:
+  std::FILE* m_file;
+};
+
+}  // namespace
+
+void run_coupled_case(CaseFile& file, const std::filesystem::path& out, int threads) {
+  using namespace coupling;
+  CoupledCase c = read_coupled_case(file);
+  file.reject_unknown_keys();
+  std::filesystem::create_directories(out);
+  write_text(out / "case_resolved.toml", file.resolved_toml() + "\n");
+  Log log(out / "log.txt");
+  const bool tty = isatty(fileno(stdout));
+
+  ParticleStore particles;
+  generate_layer(c.dem.layer, particles);
+  const std::size_t n0 = particles.size();
+  const auto& g = c.gas.grid;
+  log.line(
+      "pollen run {}: CFD-DEM, {} particles (real particles, no coarse graining), gas {} x {} "
+      "x {} cells, {} threads",
+      file.name(), n0, g.nx(), g.ny(), g.nz(), threads);
+  log.line(
+      "  dt = {:.4g} s (Tsuji bound, paper Eq. 6: {:.4g} s); {} DEM steps per gas step "
+      "(dt_gas = {:.4g} s); t_end = {} s",
+      c.dem.config.dt, c.dem.dt_tsuji, c.coupling.dem_steps_per_gas_step,
+      c.coupling.dem_steps_per_gas_step * c.dem.config.dt, c.dem.t_end);
+  auto gas = std::make_unique<gas::GasSolver>(g, c.gas.settings, c.gas.boundaries);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto seconds = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  if (c.initial_gas == InitialGas::established) {
+    log.line("  initial gas: the converged particle-free flow (CASE.md), solving it first ...");
+    const bool ok = gas->solve_steady(c.gas.max_iterations, 0, [](int, const gas::StepReport&) {});
+    if (!ok)
+      throw gas::GasNotConverged(
+          fmt::format("the particle-free initial flow did not converge in gas.max_iterations = {}",
+                      c.gas.max_iterations));
+    log.line("  ... converged in {} iterations ({:.1f} s)", gas->steps(), seconds());
+  } else {
+    log.line("  initial gas: at rest");
+  }
+  CoupledSystem sys(std::make_unique<DemSystem>(c.dem.config, std::move(particles)), std::move(gas),
+                    c.coupling);
+
+  // runout.csv: t, R_out [%], N_out per outlet, N_inside; appended and flushed row by row.
+  const auto& counts = sys.outlet_counts();
+  std::string header = "t,R_out";
+  for (const auto& name : counts.names) header += ",N_out_" + name;
+  header += ",N_inside\n";
+  auto runout = fmt::output_file((out / "runout.csv").string());
+  runout.print("{}", header);
+  auto runout_row = [&] {
+    const double r_out = 100.0 * double(counts.total()) / double(std::max<std::size_t>(n0, 1));
+    std::string row = fmt::format("{:.6f},{:.6f}", sys.time(), r_out);
+    for (auto k : counts.counts) row += fmt::format(",{}", k);
+    row += fmt::format(",{}\n", sys.inside());
+    runout.print("{}", row);
+    runout.flush();
+  };
+  runout_row();
+
+  const auto steps = static_cast<std::uint64_t>(std::llround(c.dem.t_end / c.dem.config.dt));
+  const auto rows_every =
+      static_cast<std::uint64_t>(std::max(1.0, std::round(c.runout_interval / c.dem.config.dt)));
+  const auto t_steps = std::chrono::steady_clock::now();
+  auto last_print = t_steps;
+  std::uint64_t unconverged = 0;
+  double particle_steps = 0.0;
+  for (std::uint64_t s = 1; s <= steps; ++s) {
+    const bool gas_step =
+        (sys.dem().steps() % static_cast<std::uint64_t>(c.coupling.dem_steps_per_gas_step)) == 0;
+    particle_steps += double(sys.dem().particles().size());
+    sys.step();
+    if (gas_step && !sys.last_gas_step().converged) {
+      ++unconverged;
+      log.file_only(
+          fmt::format("gas step at t = {:.6f} s did not reach the tolerance in {} "
+                      "outer iterations (continuity {:.2e})",
+                      sys.time(), c.gas.settings.max_outer_iterations,
+                      sys.last_gas_step().residuals.continuity));
+    }
+    if (s % rows_every == 0 || s == steps) runout_row();
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_print > std::chrono::milliseconds(tty ? 500 : 10000) || s == steps) {
+      last_print = now;
+      const double wall = std::chrono::duration<double>(now - t_steps).count();
+      const double rate = double(s) / wall;
+      const double r_out = 100.0 * double(counts.total()) / double(n0);
+      const std::string progress = fmt::format(
+          "t = {:.4f} s  step {}/{}  {:.0f} steps/s  {:.3g} particle-steps/s  R_out {:.2f} %  "
+          "inside {}  ETA {:.0f} s",
+          sys.time(), s, steps, rate, particle_steps / wall, r_out, sys.inside(),
+          double(steps - s) / rate);
+      fmt::print("{}{}{}", tty ? "\r" : "", progress, tty ? "   " : "\n");
+      std::fflush(stdout);
+      log.file_only(progress);
+    }
+  }
+  if (tty) fmt::print("\n");
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_steps).count();
+  sys.check_particle_count(true);
+  gas::GasFields shown = sys.gas().fields();
+  shown.p = sys.gas().static_pressure();
+  for (const auto& line : c.gas.probes) gas::write_probe_csv(out, g, shown, line);
+  std::string per_outlet;
+  for (std::size_t k = 0; k < counts.names.size(); ++k)
+    per_outlet += fmt::format("{}\"{}\": {}", k ? ", " : "", counts.names[k], counts.counts[k]);
+  const double r_out = 100.0 * double(counts.total()) / double(n0);
+  write_text(out / "summary.json",
+             fmt::format("{{\n  \"parcels_initial\": {},\n  \"real_particles_initial\": {},\n"
+                         "  \"steps\": {},\n  \"t_end\": {:.9g},\n  \"wall_seconds\": {:.6g},\n"
+                         "  \"particle_steps_per_second\": {:.6g},\n  \"R_out_final\": {:.6f},\n"
+                         "  \"N_out\": {{{}}},\n  \"N_inside\": {},\n  \"peak_rss_bytes\": {},\n"
+                         "  \"dem_steps_per_gas_step\": {},\n  \"gas_steps_not_converged\": {},\n"
+                         "  \"dt\": {:.6g},\n  \"dt_tsuji\": {:.6g},\n  \"threads\": {}\n}}\n",
+                         n0, n0, steps, sys.time(), wall, particle_steps / wall, r_out, per_outlet,
+                         sys.inside(), peak_rss_bytes(), c.coupling.dem_steps_per_gas_step,
+                         unconverged, c.dem.config.dt, c.dem.dt_tsuji, threads));
+  log.line("R_out = {:.3f} % after {} s; {} gas steps did not reach the tolerance; wrote {}", r_out,
+           sys.time(), unconverged, out.string());
+}
+
+}  // namespace pollen

@@ -1,0 +1,79 @@
+#include "src/coupling/coupled_case.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "kernels/integrate/time_step.hpp"
+
+namespace pollen::coupling {
+
+bool is_coupled_case(const CaseFile& file) {
+  return file.has("grid") && file.has("particles");
+}
+
+CoupledCase read_coupled_case(CaseFile& f) {
+  CoupledCase c;
+  c.dem = read_dem_case(f);
+  c.gas = gas::read_gas_case(f);
+  // One box for both phases: the gas grid spans [0, grid.size], so must the particles' box.
+  for (int a = 0; a < 3; ++a) {
+    if (c.dem.config.box.lo[a] != 0.0)
+      f.fail("box.lo", "a coupled case's box starts at the origin, like the gas grid");
+    if (std::abs(c.dem.config.box.hi[a] - c.gas.grid.size[a]) > 1e-12 * c.gas.grid.size[a])
+      f.fail("box.hi", fmt::format("must equal grid.size ({}, {}, {})", c.gas.grid.size[0],
+                                   c.gas.grid.size[1], c.gas.grid.size[2]));
+  }
+  CouplingSettings& s = c.coupling;
+  const std::string vf = f.string("coupling.void_fraction", "cell_counting");
+  if (vf == "cell_counting") {
+    s.void_fraction = VoidFractionMethod::cell_counting;
+  } else if (vf == "smoothed") {
+    s.void_fraction = VoidFractionMethod::smoothed;
+  } else {
+    f.fail("coupling.void_fraction", "expected \"cell_counting\" or \"smoothed\"");
+  }
+  s.drag.n = f.number("coupling.wen_yu_exponent", s.drag.n, 1.0, 5.0);
+  s.drag.eps_switch = f.number("coupling.ergun_switch", s.drag.eps_switch, 0.0, 1.0);
+  s.pressure_gradient_force =
+      f.boolean("coupling.pressure_gradient_force", s.pressure_gradient_force);
+  s.min_void_fraction = f.number("coupling.min_void_fraction", s.min_void_fraction, 0.0, 1.0);
+
+  // DEM steps per gas step: given, or 0 = chosen so that the gas step keeps a CFL number of
+  // 0.5 on the fastest boundary flow and stays below a tenth of the particles' Stokes
+  // response time rho_p d^2 / (18 mu).
+  const auto n = f.integer("coupling.dem_steps_per_gas_step", 0, 0, 100000000);
+  if (n > 0) {
+    s.dem_steps_per_gas_step = static_cast<int>(n);
+  } else {
+    double u_ref = 1e-3;
+    for (const auto& p : c.gas.boundaries.patches) u_ref = std::max(u_ref, p.speed);
+    // Outlets: the mean outflow speed is inflow / outlet area.
+    double q = 0.0, outlet_area = 0.0;
+    for (const auto& p : c.gas.boundaries.patches) {
+      const double area = (p.hi[0] - p.lo[0]) * (p.hi[1] - p.lo[1]);
+      if (p.kind == gas::PatchKind::inlet) q += p.speed * area;
+      if (p.kind == gas::PatchKind::outlet) outlet_area += area;
+    }
+    if (outlet_area > 0.0) u_ref = std::max(u_ref, q / outlet_area);
+    const double h = std::min({c.gas.grid.dx(), c.gas.grid.dy(), c.gas.grid.dz()});
+    const double d = c.dem.layer.diameter;
+    const double tau_p = c.dem.layer.density * d * d / (18.0 * c.gas.settings.viscosity);
+    const double dt_gas = std::min(0.5 * h / u_ref, 0.1 * tau_p);
+    s.dem_steps_per_gas_step = std::max(1, static_cast<int>(std::floor(dt_gas / c.dem.config.dt)));
+  }
+
+  const std::string initial = f.string("coupling.initial_gas", "established");
+  if (initial == "established") {
+    c.initial_gas = InitialGas::established;
+  } else if (initial == "at_rest") {
+    c.initial_gas = InitialGas::at_rest;
+  } else {
+    f.fail("coupling.initial_gas", "expected \"established\" or \"at_rest\"");
+  }
+  c.runout_interval = f.number("output.runout_interval", 0.1, 1e-9, 1e9);
+  return c;
+}
+
+}  // namespace pollen::coupling

@@ -1,0 +1,32 @@
+#pragma once
+// Reading a coupled CFD-DEM case: a particle case ([box], [particles], [contact], [body],
+// [time], [dem]) plus a gas case ([grid], [gas], [walls], [patches], [probes]) plus
+// [coupling] and [output]. Every key and default is listed in docs/coupling.md.
+#include <string>
+
+#include "src/coupling/coupled_system.hpp"
+#include "src/gas/gas_case.hpp"
+#include "src/io/case_file.hpp"
+#include "src/io/dem_case.hpp"
+
+namespace pollen::coupling {
+
+enum class InitialGas {
+  established,  // the converged particle-free flow of the same case (CASE.md's default)
+  at_rest,
+};
+
+struct CoupledCase {
+  DemCase dem;
+  gas::GasCase gas;
+  CouplingSettings coupling;
+  InitialGas initial_gas = InitialGas::established;
+  double runout_interval = 0.1;  // R_out rows every this many seconds (paper Fig. 6) [s]
+};
+
+/// A case file with both [grid] and [particles] is coupled.
+bool is_coupled_case(const CaseFile& file);
+
+CoupledCase read_coupled_case(CaseFile& file);
+
+}  // namespace pollen::coupling

@@ -1,0 +1,132 @@
+#include "src/coupling/particle_deposit.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "src/util/parallel.hpp"
+
+namespace pollen::coupling {
+
+namespace {
+constexpr double kPi = 3.141592653589793;
+
+// Runs body(chunk, begin, end) for the fixed chunks of [0, n) in parallel.
+template <class Body>
+void for_each_chunk(std::size_t n, const Body& body) {
+  const std::size_t per = (n + ParticleDeposit::kChunks - 1) / ParticleDeposit::kChunks;
+  parallel_for(tbb::blocked_range<std::size_t>(0, ParticleDeposit::kChunks, 1),
+               [&](const tbb::blocked_range<std::size_t>& r) {
+                 for (std::size_t c = r.begin(); c != r.end(); ++c)
+                   body(c, std::min(n, c * per), std::min(n, (c + 1) * per));
+               });
+}
+
+// Sums the chunk copies into out, cell by cell in chunk order (components strided by cells).
+void reduce_chunks(const std::vector<double>& sums, std::size_t cells, std::size_t components,
+                   std::size_t component, gas::Field& out) {
+  parallel_for(tbb::blocked_range<std::size_t>(0, cells, 4096),
+               [&](const tbb::blocked_range<std::size_t>& r) {
+                 for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                   double s = 0.0;
+                   for (std::size_t c = 0; c < ParticleDeposit::kChunks; ++c)
+                     s += sums[(c * components + component) * cells + i];
+                   out[i] = s;
+                 }
+               });
+}
+
+void copy_ghosts_from_interior(const gas::Grid& g, gas::Field& f) {
+  for (int k = 0; k <= g.nz() + 1; ++k)
+    for (int j = 0; j <= g.ny() + 1; ++j)
+      for (int i = 0; i <= g.nx() + 1; ++i) {
+        const int ci = std::clamp(i, 1, g.nx()), cj = std::clamp(j, 1, g.ny()),
+                  ck = std::clamp(k, 1, g.nz());
+        if (ci != i || cj != j || ck != k) f[g.index(i, j, k)] = f[g.index(ci, cj, ck)];
+      }
+}
+}  // namespace
+
+std::array<int, 3> cell_of(const gas::Grid& g, double x, double y, double z) {
+  const double p[3] = {x, y, z};
+  std::array<int, 3> c{};
+  for (int a = 0; a < 3; ++a)
+    c[a] = std::clamp(static_cast<int>(std::floor(p[a] / g.spacing(a))) + 1, 1, g.cells[a]);
+  return c;
+}
+
+double ParticleDeposit::void_fraction(const gas::Grid& g, const ParticleStore& p,
+                                      VoidFractionMethod method, gas::Field& eps) {
+  const std::size_t cells = g.padded_size();
+  m_chunk_sums.assign(kChunks * cells, 0.0);
+  for_each_chunk(p.size(), [&](std::size_t chunk, std::size_t begin, std::size_t end) {
+    double* sum = m_chunk_sums.data() + chunk * cells;
+    for (std::size_t i = begin; i < end; ++i) {
+      const double r = p.radius[i];
+      const double volume = 4.0 / 3.0 * kPi * r * r * r;
+      if (method == VoidFractionMethod::cell_counting) {
+        const auto c = cell_of(g, p.x[i], p.y[i], p.z[i]);
+        sum[g.index(c[0], c[1], c[2])] += volume;
+        continue;
+      }
+      // Cloud-in-cell: weights to the 8 cell centres around the particle; a weight that
+      // would fall in a ghost cell stays in the wall cell (clamped), so no volume is lost.
+      const double pos[3] = {p.x[i], p.y[i], p.z[i]};
+      int lo[3];
+      double w[3];
+      for (int a = 0; a < 3; ++a) {
+        const double s = pos[a] / g.spacing(a) - 0.5;  // in cell-centre units, 0 = cell 1
+        const double f = std::floor(s);
+        lo[a] = static_cast<int>(f) + 1;
+        w[a] = s - f;
+      }
+      for (int dk = 0; dk < 2; ++dk)
+        for (int dj = 0; dj < 2; ++dj)
+          for (int di = 0; di < 2; ++di) {
+            const double weight =
+                (di ? w[0] : 1.0 - w[0]) * (dj ? w[1] : 1.0 - w[1]) * (dk ? w[2] : 1.0 - w[2]);
+            const int ci = std::clamp(lo[0] + di, 1, g.nx());
+            const int cj = std::clamp(lo[1] + dj, 1, g.ny());
+            const int ck = std::clamp(lo[2] + dk, 1, g.nz());
+            sum[g.index(ci, cj, ck)] += weight * volume;
+          }
+    }
+  });
+  reduce_chunks(m_chunk_sums, cells, 1, 0, eps);
+  const double inv_volume = 1.0 / g.cell_volume();
+  double smallest = 1.0;
+  for (int k = 1; k <= g.nz(); ++k)
+    for (int j = 1; j <= g.ny(); ++j)
+      for (int i = 1; i <= g.nx(); ++i) {
+        double& e = eps[g.index(i, j, k)];
+        e = 1.0 - e * inv_volume;
+        smallest = std::min(smallest, e);
+      }
+  copy_ghosts_from_interior(g, eps);
+  return smallest;
+}
+
+void ParticleDeposit::interphase_force(const gas::Grid& g, const ParticleStore& p,
+                                       std::array<gas::Field, 3>& force_on_gas) {
+  const std::size_t cells = g.padded_size();
+  m_chunk_sums.assign(kChunks * 3 * cells, 0.0);
+  for_each_chunk(p.size(), [&](std::size_t chunk, std::size_t begin, std::size_t end) {
+    double* sx = m_chunk_sums.data() + (chunk * 3 + 0) * cells;
+    double* sy = m_chunk_sums.data() + (chunk * 3 + 1) * cells;
+    double* sz = m_chunk_sums.data() + (chunk * 3 + 2) * cells;
+    for (std::size_t i = begin; i < end; ++i) {
+      const auto c = cell_of(g, p.x[i], p.y[i], p.z[i]);
+      const std::size_t at = g.index(c[0], c[1], c[2]);
+      sx[at] -= static_cast<double>(p.ffx[i]);
+      sy[at] -= static_cast<double>(p.ffy[i]);
+      sz[at] -= static_cast<double>(p.ffz[i]);
+    }
+  });
+  const double inv_volume = 1.0 / g.cell_volume();
+  for (std::size_t a = 0; a < 3; ++a) {
+    reduce_chunks(m_chunk_sums, cells, 3, a, force_on_gas[a]);
+    for (double& v : force_on_gas[a]) v *= inv_volume;
+    copy_ghosts_from_interior(g, force_on_gas[a]);
+  }
+}
+
+}  // namespace pollen::coupling
