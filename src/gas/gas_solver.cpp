@@ -406,8 +406,7 @@ double GasSolver::solve_pressure_correction(double dt, int& sweeps) {
   // Boundary faces carry d only on outlets: clear it on the others so that stale values
   // (a boundary momentum node never gets a d) cannot couple walls.
   std::fill(m_p_correction.begin(), m_p_correction.end(), 0.0);
-  const SorResult r = solve_red_black_sor(g, sys, m_p_correction, m_settings.pressure_sor);
-  sweeps = r.iterations;
+  sweeps = solve_pressure_system();
   const double continuity =
       sum_over_cells(g, [&](const Cell&, std::size_t i) { return std::abs(sys.b[i]); }) /
       m_reference_mass_flow;
@@ -435,6 +434,53 @@ double GasSolver::solve_pressure_correction(double dt, int& sweeps) {
   }
   for_each_cell(g, [&](const Cell&, std::size_t i) { m_f.p[i] += alpha_p * pc[i]; });
   return continuity;
+}
+
+// Red-black SOR with an additive correction of the constant mode (Settari & Aziz 1973, the
+// one-block case): the pressure correction is a Neumann problem except at the outlets, and its
+// slowest SOR mode is a near-constant shift of p' that only the small outlet conductances can
+// fix. Before each block of sweeps, p' is shifted by the constant c that zeroes the summed
+// residual: c = sum r / sum (a_P - sum a_nb), the denominator being the cells' conductance to
+// fixed values (outlets; zero in a closed box, where the mean is removed instead). Returns
+// the sweeps done.
+int GasSolver::solve_pressure_system() {
+  const Grid& g = m_grid;
+  const SevenPointSystem& sys = m_pressure;
+  Field& x = m_p_correction;
+  if (!m_pressure_sor) {
+    m_pressure_sor = std::make_unique<RedBlackSor>(g, sys);
+  } else {
+    m_pressure_sor->repack();
+  }
+  const std::size_t sy = g.stride(1), sz = g.stride(2);
+  auto residual = [&](std::size_t i) {
+    return sys.b[i] + sys.a_e[i] * x[i + 1] + sys.a_w[i] * x[i - 1] + sys.a_n[i] * x[i + sy] +
+           sys.a_s[i] * x[i - sy] + sys.a_t[i] * x[i + sz] + sys.a_b[i] * x[i - sz] -
+           sys.a_p[i] * x[i];
+  };
+  const double leak = sum_over_cells(g, [&](const Cell&, std::size_t i) {
+    return sys.a_p[i] -
+           (sys.a_e[i] + sys.a_w[i] + sys.a_n[i] + sys.a_s[i] + sys.a_t[i] + sys.a_b[i]);
+  });
+  const SorSettings& set = m_settings.pressure_sor;
+  const double initial =
+      sum_over_cells(g, [&](const Cell&, std::size_t i) { return std::abs(residual(i)); });
+  const double target = std::max(set.relative_tolerance * initial, set.absolute_tolerance);
+  int sweeps = 0;
+  while (sweeps < set.max_iterations) {
+    if (m_has_outlet && leak > 0.0) {
+      const double c =
+          sum_over_cells(g, [&](const Cell&, std::size_t i) { return residual(i); }) / leak;
+      for_each_cell(g, [&](const Cell&, std::size_t i) { x[i] += c; });
+    }
+    const int block = std::min(set.check_every, set.max_iterations - sweeps);
+    m_pressure_sor->iterate(x, set.omega, block);
+    sweeps += block;
+    const double r =
+        sum_over_cells(g, [&](const Cell&, std::size_t i) { return std::abs(residual(i)); });
+    if (r <= target) break;
+  }
+  return sweeps;
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -10,6 +10,7 @@
 // vanishes for uniform viscosity and void fraction.
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "src/gas/boundaries.hpp"
@@ -91,6 +92,7 @@ class GasSolver {
   void assemble_momentum(int axis, double dt);
   void update_outlet_velocities();
   double solve_pressure_correction(double dt, int& sweeps);
+  int solve_pressure_system();
   void update_ghosts();
   void update_eddy_viscosity();
   double outlet_modified_pressure(Face face, int ia, int ib, double pressure) const;
@@ -105,8 +107,9 @@ class GasSolver {
   std::array<Field, 3> m_d;  // SIMPLE d = eps A / a_p per face
   SevenPointSystem m_pressure;
   Field m_p_correction;
-  SevenPointSystem m_scalar;  // k and epsilon transport
-  Field m_wall_distance;      // y of the wall-adjacent cell centres (0 elsewhere)
+  std::unique_ptr<RedBlackSor> m_pressure_sor;  // packed copy of m_pressure's coefficients
+  SevenPointSystem m_scalar;                    // k and epsilon transport
+  Field m_wall_distance;                        // y of the wall-adjacent cell centres (0 elsewhere)
   double m_time = 0.0;
   std::int64_t m_steps = 0;
   double m_reference_mass_flow = 1.0;

@@ -1,0 +1,79 @@
+// Google Benchmark of one transient SIMPLE step of the gas solver (k-epsilon, dt = 1 ms, the
+// coupled cases' gas step) on the paper's box: its 50 x 20 x 20 grid, started from the
+// converged steady jet (the state of a coupled run), and a 1.28-million-cell grid (1 mm
+// cells), started from rest after one warm-up step, at most 5 outer iterations per step. Counters:
+// outer iterations and pressure SOR sweeps per step, cells, and cell-steps/s.
+#include <benchmark/benchmark.h>
+#include <tbb/global_control.h>
+
+#include <cstdlib>
+#include <memory>
+
+#include "src/gas/gas_case.hpp"
+#include "src/gas/gas_solver.hpp"
+#include "src/io/case_file.hpp"
+
+namespace pollen::gas {
+namespace {
+
+int threads() {
+  const char* t = std::getenv("POLLEN_THREADS");
+  return t ? std::atoi(t) : 2;
+}
+
+std::unique_ptr<GasSolver> make_solver(const std::vector<std::string>& sets) {
+  CaseFile f = CaseFile::load(std::string(POLLEN_SOURCE_DIR) + "/cases/gas/paper_box.toml");
+  for (const auto& s : sets) f.set(s);
+  const GasCase c = read_gas_case(f);
+  return std::make_unique<GasSolver>(c.grid, c.settings, c.boundaries);
+}
+
+void run_steps(benchmark::State& st, GasSolver& s) {
+  double outer = 0.0, sweeps = 0.0;
+  for (auto _ : st) {
+    const auto r = s.step(1e-3);
+    outer += r.outer_iterations;
+    sweeps += r.residuals.pressure_sweeps;
+  }
+  const double n = double(st.iterations());
+  st.counters["outer_per_step"] = outer / n;
+  st.counters["last_pressure_sweeps"] = sweeps / n;
+  st.counters["cells"] = double(s.grid().interior_cells());
+  st.counters["cell_steps/s"] =
+      benchmark::Counter(double(s.grid().interior_cells()) * n, benchmark::Counter::kIsRate);
+}
+
+// Tolerance 1e-4 per step (scaled residuals), as in the coupled cases.
+const std::vector<std::string> kStep = {"gas.solver.tolerance=1e-4",
+                                        "gas.solver.max_outer_iterations=100"};
+
+void BM_GasStepPaperGrid(benchmark::State& st) {
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads());
+  static std::unique_ptr<GasSolver> solver = [] {
+    auto s = make_solver(kStep);
+    s->solve_steady(20000, 0, [](int, const StepReport&) {});
+    return s;
+  }();
+  run_steps(st, *solver);
+}
+BENCHMARK(BM_GasStepPaperGrid)->Unit(benchmark::kMillisecond)->Iterations(20)->UseRealTime();
+
+void BM_GasStepMillionCells(benchmark::State& st) {
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads());
+  // Capped at 5 outer iterations per step: a step of this grid from rest does not converge in
+  // that, so the figure is the cost of 5 outer iterations (per-iteration cost x 5).
+  std::vector<std::string> sets = {"gas.solver.tolerance=1e-4", "gas.solver.max_outer_iterations=5",
+                                   "grid.cells=[200, 80, 80]"};
+  static std::unique_ptr<GasSolver> solver = [&] {
+    auto s = make_solver(sets);
+    s->step(1e-3);
+    return s;
+  }();
+  run_steps(st, *solver);
+}
+BENCHMARK(BM_GasStepMillionCells)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+
+}  // namespace
+}  // namespace pollen::gas
+
+BENCHMARK_MAIN();
