@@ -25,6 +25,10 @@ CoupledCase read_coupled_case(CaseFile& f) {
       f.fail("box.hi", fmt::format("must equal grid.size ({}, {}, {})", c.gas.grid.size[0],
                                    c.gas.grid.size[1], c.gas.grid.size[2]));
   }
+  // Outlets are holes in the particles' walls too (CASE.md: particles leave only there).
+  for (const auto& p : c.gas.boundaries.patches)
+    if (p.kind == gas::PatchKind::outlet)
+      c.dem.config.box.openings.push_back({static_cast<unsigned>(p.face), p.lo, p.hi});
   CouplingSettings& s = c.coupling;
   const std::string vf = f.string("coupling.void_fraction", "cell_counting");
   if (vf == "cell_counting") {

@@ -95,7 +95,7 @@ LinearSpringDashpot::Result<double> wall_contact(NeighbourList& nl, std::uint32_
   const double sign = BoxWalls::is_high(wall) ? -1.0 : 1.0;
   Vec3<double> n{0.0, 0.0, 0.0};
   (axis == 0 ? n.x : axis == 1 ? n.y : n.z) = sign;
-  const double delta = own.r - walls.gap(wall, pos[axis]);
+  const double delta = own.r - walls.gap_at(wall, pos);
   const Vec3<double> v_rel = own.v - cross(own.r * own.w, n);
   Vec3<double> xi{nl.xi_x[s], nl.xi_y[s], nl.xi_z[s]};
   const auto res = LinearSpringDashpot::evaluate(law, delta > 0.0, n, delta,

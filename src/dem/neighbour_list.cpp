@@ -37,7 +37,11 @@ void find_partners(const ParticleStore& p, std::uint32_t i, const CellList::RowC
   }
   const double pos[3] = {xi, yi, zi};
   for (unsigned w = 0; w < BoxWalls::kCount; ++w) {
-    if (walls.gap(w, pos[BoxWalls::axis(w)]) < reach_i) partners.push_back(n + w);
+    // Over an outlet the wall is missing; near its rim it is kept (the particle may move onto
+    // the wall within the skin before the next build).
+    if (walls.gap(w, pos[BoxWalls::axis(w)]) < reach_i &&
+        (walls.openings.empty() || !walls.open_at(w, pos, skin)))
+      partners.push_back(n + w);
   }
 }
 }  // namespace
