@@ -1,0 +1,148 @@
+// CFD-DEM coupling checks (label coupling):
+// - a single particle settling in still air reaches the Schiller-Naumann terminal velocity;
+// - the momentum exchange balances: the fluid force on the particles and the source in the
+//   gas are equal and opposite to round-off;
+// - particles leave only through the outlet, and N_inside + N_out = N_initial at every step.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "kernels/integrate/time_step.hpp"
+#include "src/coupling/coupled_system.hpp"
+#include "src/util/random.hpp"
+#include "tests/gas_support.hpp"
+
+namespace pollen {
+namespace {
+
+constexpr double kD = 70e-6, kRhoP = 1000.0;
+
+// A closed box of still air (laminar), 20 mm cells: coarse enough that the particle's own
+// drag barely moves the gas around it (the induced velocity is about F / (3 pi mu h), under
+// 0.5 % of v_t), as an unresolved CFD-DEM code assumes.
+std::unique_ptr<gas::GasSolver> still_air(const std::string& extra = "") {
+  CaseFile f = CaseFile::parse(R"(
+[grid]
+cells = [3, 3, 6]
+size = [0.06, 0.06, 0.12]
+[gas]
+density = 1.205
+viscosity = 2.0e-5
+turbulence = "laminar"
+[gas.solver]
+tolerance = 1e-8
+max_outer_iterations = 200
+[body]
+gravity = [0.0, 0.0, -9.81]
+)" + extra,
+                               "still_air");
+  const gas::GasCase c = gas::read_gas_case(f);
+  f.reject_unknown_keys();
+  return std::make_unique<gas::GasSolver>(c.grid, c.settings, c.boundaries);
+}
+
+DemConfig dem_config(const std::array<double, 3>& size, double gz) {
+  DemConfig c;
+  c.contact.k_n = 4.0;
+  c.contact.k_t = 4.0;
+  c.contact.restitution = 0.9;
+  c.contact.friction = 0.3;
+  c.dt = 1e-5;
+  c.gravity = {0.0, 0.0, gz};
+  c.box.hi = size;
+  c.skin = 0.25 * kD;
+  return c;
+}
+
+// Reference: drag_correlations.md (../shared/reference), Schiller-Naumann terminal velocity of
+// the paper particle with weight rho_p V_p g (no buoyancy: the default, pressure_gradient_force
+// off), g = 9.81: 0.121941 m/s. Tolerance 1 % (the issue's); after 0.1 s = 7.3 tau_p the
+// velocity is within e^-7.3 = 7e-4 of terminal.
+TEST(CouplingSettling, SingleParticleReachesSchillerNaumannTerminalVelocity) {
+  ParticleStore p;
+  p.add(0.03, 0.03, 0.11, 0.5 * kD, kRhoP * 3.141592653589793 / 6.0 * kD * kD * kD, 0);
+  coupling::CouplingSettings s;
+  s.dem_steps_per_gas_step = 100;
+  coupling::CoupledSystem sys(
+      std::make_unique<DemSystem>(dem_config({0.06, 0.06, 0.12}, -9.81), std::move(p)), still_air(),
+      s);
+  for (int n = 0; n < 10000; ++n) sys.step();  // 0.1 s
+  const double v = -sys.dem().particles().vz[0];
+  std::printf("settling: v = %.6f m/s after 0.1 s (Schiller-Naumann 0.121941)\n", v);
+  EXPECT_NEAR(v, 0.121941, 0.01 * 0.121941);
+}
+
+// Equal and opposite to round-off: sum of F_i against -sum over cells of source x V_cell,
+// relative to the total drag, for a cloud of 2,000 particles falling through still air.
+TEST(CouplingMomentum, ExchangeBalancesToRoundOff) {
+  ParticleStore p;
+  const double mass = kRhoP * 3.141592653589793 / 6.0 * kD * kD * kD;
+  for (std::uint32_t i = 0; i < 2000; ++i)
+    p.add(0.005 + 0.05 * uniform01(7, 3 * i), 0.005 + 0.05 * uniform01(7, 3 * i + 1),
+          0.02 + 0.09 * uniform01(7, 3 * i + 2), 0.5 * kD, mass, i);
+  coupling::CouplingSettings s;
+  s.dem_steps_per_gas_step = 50;
+  coupling::CoupledSystem sys(
+      std::make_unique<DemSystem>(dem_config({0.06, 0.06, 0.12}, -9.81), std::move(p)), still_air(),
+      s);
+  for (int n = 0; n < 2000; ++n) sys.step();
+  sys.couple();
+  const auto on_particles = sys.fluid_force_on_particles();
+  const auto on_gas = sys.interphase_force_on_gas();
+  const double scale = std::abs(on_particles[2]);
+  ASSERT_GT(scale, 0.0);
+  for (int a = 0; a < 3; ++a) {
+    std::printf("axis %d: on particles %.17g N, on gas %.17g N\n", a, on_particles[a], on_gas[a]);
+    EXPECT_NEAR(on_particles[a] + on_gas[a], 0.0, 1e-12 * scale) << "axis " << a;
+  }
+}
+
+// Particles rising (gravity reversed) in still air towards a 12 x 12 mm outlet in the ceiling
+// of an otherwise closed box: those below the outlet leave through it, the others stay under
+// the ceiling; N_inside + N_out = N_initial is checked at every step (and that no particle is
+// outside the box unless it left through the outlet).
+TEST(CouplingOutlets, ParticlesLeaveOnlyThroughTheOutletAndAreCounted) {
+  const std::string outlet = R"(
+[patches.hole]
+type = "outlet"
+face = "z_max"
+centre = [0.03, 0.03, 0.12]
+size = [0.012, 0.012]
+)";
+  ParticleStore p;
+  const double mass = kRhoP * 3.141592653589793 / 6.0 * kD * kD * kD;
+  std::uint64_t below_outlet = 0;
+  std::uint32_t id = 0;
+  // A sparse lattice (2 mm apart: no contacts), positions at least 0.5 mm from the outlet's
+  // edges so that lateral drift cannot decide which side a particle is on.
+  for (double x = 0.0015; x < 0.06; x += 0.002)
+    for (double y = 0.0015; y < 0.06; y += 0.002) {
+      p.add(x, y, 0.1, 0.5 * kD, mass, id++);
+      if (std::abs(x - 0.03) < 0.006 && std::abs(y - 0.03) < 0.006) ++below_outlet;
+    }
+  const std::uint64_t n0 = p.size();
+  coupling::CouplingSettings s;
+  s.dem_steps_per_gas_step = 100;
+  auto dem = std::make_unique<DemSystem>(
+      [&] {
+        auto c = dem_config({0.06, 0.06, 0.12}, +9.81);
+        c.box.openings.push_back({5, {0.024, 0.024}, {0.036, 0.036}});
+        return c;
+      }(),
+      std::move(p));
+  coupling::CoupledSystem sys(std::move(dem), still_air(outlet), s);
+  for (int n = 0; n < 30000; ++n) {  // 0.3 s: 20 mm at 0.12 m/s takes 0.17 s
+    sys.step();
+    sys.check_particle_count(false);
+    ASSERT_EQ(sys.inside() + sys.outlet_counts().total(), n0);
+  }
+  sys.check_particle_count(true);
+  std::printf("outlet: %llu of %llu particles left (%llu were below the outlet)\n",
+              static_cast<unsigned long long>(sys.outlet_counts().total()),
+              static_cast<unsigned long long>(n0), static_cast<unsigned long long>(below_outlet));
+  EXPECT_EQ(sys.outlet_counts().total(), below_outlet);
+  EXPECT_GT(below_outlet, 0u);
+}
+
+}  // namespace
+}  // namespace pollen
