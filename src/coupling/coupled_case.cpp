@@ -38,6 +38,17 @@ CoupledCase read_coupled_case(CaseFile& f) {
   } else {
     f.fail("coupling.void_fraction", "expected \"cell_counting\" or \"smoothed\"");
   }
+  // The gas velocity a particle sees: its cell's (u_i of paper Eq. 5, the default), or
+  // interpolated to its centre. Near the floor the two differ most: interpolation goes to
+  // zero at the wall, the cell value is that of the cell centre 2 mm up.
+  const std::string gv = f.string("coupling.gas_velocity", "cell");
+  if (gv == "cell") {
+    s.gas_velocity = GasVelocityAtParticle::cell;
+  } else if (gv == "interpolated") {
+    s.gas_velocity = GasVelocityAtParticle::interpolated;
+  } else {
+    f.fail("coupling.gas_velocity", "expected \"cell\" or \"interpolated\"");
+  }
   s.drag.n = f.number("coupling.wen_yu_exponent", s.drag.n, 1.0, 5.0);
   s.drag.eps_switch = f.number("coupling.ergun_switch", s.drag.eps_switch, 0.0, 1.0);
   s.pressure_gradient_force =

@@ -77,6 +77,7 @@ void CoupledSystem::compute_fluid_forces() {
   const double rho = m_gas->settings().density, mu = m_gas->settings().viscosity;
   ParticleStore& p = m_dem->particles();
   const bool smoothed = m_settings.void_fraction == VoidFractionMethod::smoothed;
+  const bool cell_velocity = m_settings.gas_velocity == GasVelocityAtParticle::cell;
   // grad p_m on the faces, for the optional pressure-gradient force -V_p grad p.
   std::array<gas::Field, 3> grad;
   const auto body = m_gas->body_acceleration();
@@ -100,9 +101,16 @@ void CoupledSystem::compute_fluid_forces() {
             const auto c = cell_of(g, x[0], x[1], x[2]);
             eps = f.void_fraction[g.index(c[0], c[1], c[2])];
           }
-          const double slip[3] = {gas::sample(g, f.u, 0, x) - p.vx[i],
-                                  gas::sample(g, f.v, 1, x) - p.vy[i],
-                                  gas::sample(g, f.w, 2, x) - p.vz[i]};
+          double u_g[3];
+          if (cell_velocity) {  // the cell's velocity: the mean of its two faces
+            const auto c = cell_of(g, x[0], x[1], x[2]);
+            const std::size_t at = g.index(c[0], c[1], c[2]);
+            for (int a = 0; a < 3; ++a)
+              u_g[a] = 0.5 * (f.velocity(a)[at] + f.velocity(a)[at - g.stride(a)]);
+          } else {
+            for (int a = 0; a < 3; ++a) u_g[a] = gas::sample(g, f.velocity(a), a, x);
+          }
+          const double slip[3] = {u_g[0] - p.vx[i], u_g[1] - p.vy[i], u_g[2] - p.vz[i]};
           const double speed = std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
           const double d = 2.0 * static_cast<double>(p.radius[i]);
           const double c = drag_coefficient_per_particle(eps, speed, d, rho, mu, m_settings.drag);

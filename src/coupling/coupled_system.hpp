@@ -24,8 +24,14 @@
 
 namespace pollen::coupling {
 
+enum class GasVelocityAtParticle {
+  cell,          // the velocity of the particle's cell, u_i of paper Eq. 5 (the default)
+  interpolated,  // trilinear from the staggered faces (goes to zero towards a wall)
+};
+
 struct CouplingSettings {
   VoidFractionMethod void_fraction = VoidFractionMethod::cell_counting;
+  GasVelocityAtParticle gas_velocity = GasVelocityAtParticle::cell;
   ErgunWenYuSwitch drag;                 // exponent 2.7 and switch at eps = 0.8 by default
   bool pressure_gradient_force = false;  // add -V_p grad p (buoyancy included) on particles
   int dem_steps_per_gas_step = 100;
