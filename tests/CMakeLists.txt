@@ -40,4 +40,5 @@ pollen_test(test_gas_verification LABEL gas SOURCES
   verification/test_gas_steps.cpp)
 pollen_test(test_coupling_drag LABEL coupling SOURCES unit/test_drag.cpp)
 pollen_test(test_coupling LABEL coupling SOURCES verification/test_coupling.cpp
-  verification/test_coupled_cases.cpp)
+  verification/test_coupled_cases.cpp
+  verification/test_packed_bed.cpp)

@@ -144,6 +144,14 @@ void run_coupled_case(CaseFile& file, const std::filesystem::path& out, int thre
   gas::GasFields shown = sys.gas().fields();
   shown.p = sys.gas().static_pressure();
   for (const auto& line : c.gas.probes) gas::write_probe_csv(out, g, shown, line);
+  {
+    const auto& q = sys.dem().particles();
+    std::string csv = "id,x,y,z,vx,vy,vz\n";
+    for (std::size_t i = 0; i < q.size(); ++i)
+      csv += fmt::format("{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", q.id[i], q.x[i],
+                         q.y[i], q.z[i], q.vx[i], q.vy[i], q.vz[i]);
+    write_text(out / "particles_final.csv", csv);
+  }
   std::string per_outlet;
   for (std::size_t k = 0; k < counts.names.size(); ++k)
     per_outlet += fmt::format("{}\"{}\": {}", k ? ", " : "", counts.names[k], counts.counts[k]);
