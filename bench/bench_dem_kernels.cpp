@@ -67,6 +67,7 @@ void BM_Contacts(benchmark::State& st) {
   const double share = double(with_partners) / double(p.size());
   st.counters["slots/particle"] = slots_per_particle;
   st.counters["contacts/particle"] = double(dem.pair_contacts()) * 2.0 / double(p.size());
+  // (slots: half list, each pair once)
   // Particles without partners only read their offsets (4 B).
   st.counters["with_partners"] = share;
   set_rate(st, double(p.size()),

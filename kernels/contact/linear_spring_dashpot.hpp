@@ -5,7 +5,7 @@
 //   normal:      F_n = max(0, k_n delta - eta_n v_n) n          (clip: no attraction)
 //   tangential:  xi  <- rotate(xi) + v_t dt                      (spring stretch, history)
 //                F_t = -k_t xi - eta_t v_t,   |F_t| <= mu |F_n|   (slider; xi follows the cap)
-//   torque on i: T_i = (-r_i n) x F_t
+//   torque on i: T_i = (-r_i n) x F_t,  on j: T_j = (r_j / r_i) T_i
 //
 // n points from j (or the wall) to i, delta = r_i + r_j - |x_i - x_j| > 0 in contact, v_rel is
 // the velocity of i's surface at the contact point relative to j's, v_n = v_rel . n and
@@ -61,6 +61,7 @@ struct LinearSpringDashpot {
   struct Result {
     Vec3<T> force;   // on i [N]
     Vec3<T> torque;  // on i about its centre [N m]
+    Vec3<T> lever;   // F_t x n [N]: torque on i is r_i lever, on j r_j lever (0 if apart)
   };
 
   /// One contact from i's side (sqrt_m_eff: square root of the reduced mass, kg^1/2). `in_contact`
@@ -104,11 +105,16 @@ struct LinearSpringDashpot {
     xi.z = simd::select(in_contact, simd::select(slips, xi_slip.z, xi_t.z), zero);
 
     const Vec3<T> f = f_n * n + f_t;
-    const Vec3<T> torque = r_i * cross(f_t, n);  // (-r_i n) x F_t
+    // Torque on i: (-r_i n) x F_t = r_i (F_t x n); on j (force -F_t at +r_j n from its
+    // centre): r_j (F_t x n). The same bits as either side evaluating the contact itself.
+    const Vec3<T> ft_x_n = cross(f_t, n);
+    const Vec3<T> lever{simd::select(in_contact, ft_x_n.x, zero),
+                        simd::select(in_contact, ft_x_n.y, zero),
+                        simd::select(in_contact, ft_x_n.z, zero)};
     return {{simd::select(in_contact, f.x, zero), simd::select(in_contact, f.y, zero),
              simd::select(in_contact, f.z, zero)},
-            {simd::select(in_contact, torque.x, zero), simd::select(in_contact, torque.y, zero),
-             simd::select(in_contact, torque.z, zero)}};
+            r_i * lever,
+            lever};
   }
 };
 

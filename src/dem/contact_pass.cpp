@@ -1,13 +1,49 @@
+// The contact pass over a half neighbour list (each particle pair once, in the list of its lower
+// index i), with Newton's third law and a fixed summation order.
+//
+// Order: every particle's force (and torque) is a running sum that starts at zero and adds its
+// pair contributions in ascending partner order, then its walls: first the pairs with lower
+// partners (as the contact force of the partner's evaluation, negated), then its own pairs. A
+// sweep over i in ascending order that adds F to i and -F to j produces exactly that order, and
+// the same bits as evaluating every pair from both sides (the law is antisymmetric bit for bit:
+// swapping i and j negates dx, n, v_rel and xi exactly and leaves F_t x n unchanged).
+//
+// Parallelism: the particles are cut into a few contiguous ranges, one task each, swept in
+// order. A pair whose partner lies in a later range ("cross pair") is evaluated beforehand,
+// in parallel, and buffered: the later range adds its contributions first (its lower partners
+// precede the range), the owner adds them after its in-range pairs (partners ascend). The sums
+// are the same for any cut, so the results do not depend on the number of ranges or threads.
 #include "src/dem/contact_pass.hpp"
 
 #include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
+#include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "kernels/simd/lanes.hpp"
 #include "src/util/parallel.hpp"
 
 namespace pollen {
+
+void ContactPairs::ensure(std::size_t n) {
+  if (i.size() >= n) return;
+  n = std::max(n, 2 * i.size());
+  for (auto* v : {&i, &j, &slot}) v->resize(n);
+  for (auto* v : {&fx, &fy, &fz, &tx, &ty, &tz, &ux, &uy, &uz}) v->resize(n);
+}
+
+std::size_t ContactPairs::bytes() const {
+  return i.capacity() * (3 * 4 + 9 * 8);
+}
+
+std::size_t ContactScratch::bytes() const {
+  std::size_t b = 0;
+  for (const auto& c : cross) b += c.bytes();
+  return b;
+}
+
 namespace {
 
 struct Own {  // particle i's state, broadcast to every lane
@@ -15,25 +51,15 @@ struct Own {  // particle i's state, broadcast to every lane
   double r, inv_m;
 };
 
-// Touching pairs gathered from a block of particles, evaluated a vector of pairs at a time.
-// Lanes are independent and the vector body rounds exactly as the scalar tail (only + - * /
-// sqrt and selects), so which lane or tail a pair lands in does not change its result.
-struct PairBatch {
-  std::vector<std::uint32_t> i, j, slot;
-  std::vector<double> fx, fy, fz, tx, ty, tz;  // on i [N], [N m]
-  void resize(std::size_t n) {
-    for (auto* v : {&i, &j, &slot}) v->resize(n);
-    for (auto* v : {&fx, &fy, &fz, &tx, &ty, &tz}) v->resize(n);
-  }
-};
-
-// Evaluates pairs k .. k + width(T) of the batch and stores their force and torque on i.
+// Evaluates pairs k .. k + width(T) of the batch and stores their force and torques.
 // kUniformMass: every particle has the inverse mass `uniform_inv_mass`, so sqrt(m_eff) of a pair
 // is one constant (the same bits the general path computes) and two gathers, a sqrt and a
-// division per pair are saved.
+// division per pair are saved. Lanes are independent and the vector body rounds exactly as the
+// scalar tail (only + - * / sqrt and selects), so which lane or tail a pair lands in does not
+// change its result.
 template <class T, bool kUniformMass>
 [[gnu::always_inline]] inline void pair_contacts(const ParticleStore& p, NeighbourList& nl,
-                                                 PairBatch& b, std::size_t k,
+                                                 ContactPairs& b, std::size_t k,
                                                  const LinearSpringDashpot::Coefficients& law,
                                                  double dt, double uniform_inv_mass) {
   const std::uint32_t* i = b.i.data() + k;
@@ -83,6 +109,9 @@ template <class T, bool kUniformMass>
   lane.store(b.tx.data(), res.torque.x);
   lane.store(b.ty.data(), res.torque.y);
   lane.store(b.tz.data(), res.torque.z);
+  lane.store(b.ux.data(), r_j * res.lever.x);
+  lane.store(b.uy.data(), r_j * res.lever.y);
+  lane.store(b.uz.data(), r_j * res.lever.z);
 }
 
 // Contact of i with box wall `wall` (infinite mass, at rest), history slot s.
@@ -109,64 +138,119 @@ LinearSpringDashpot::Result<double> wall_contact(NeighbourList& nl, std::uint32_
 // Particles are processed in blocks whose touching pairs fill about this many batch entries.
 constexpr std::size_t kBatchTarget = 512;
 
-// Phase 1: collects the touching pairs of particles [first, ...) into b until about
-// kBatchTarget are found; contacts that ended lose their history. Returns the end of the block.
-[[gnu::noinline]] std::uint32_t find_touching(const ParticleStore& p, NeighbourList& nl,
-                                              PairBatch& b, std::uint32_t first, std::uint32_t end,
-                                              std::size_t& count) {
-  const auto n = static_cast<std::uint32_t>(p.size());
-  std::uint32_t i = first;
-  count = 0;
-  for (; i < end && count < kBatchTarget; ++i) {
-    const std::uint32_t s_begin = nl.offsets[i], s_end = nl.offsets[i + 1];
-    if (b.i.size() < count + (s_end - s_begin)) b.resize(2 * (count + (s_end - s_begin)));
-    const double xi = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i];
-    for (std::uint32_t s = s_begin; s < s_end; ++s) {
-      const std::uint32_t j = nl.partner[s];
-      if (j >= n) break;  // walls come last
-      const double dx = xi - p.x[j], dy = yi - p.y[j], dz = zi - p.z[j];
-      const double reach = ri + double(p.radius[j]);
-      const bool touching = dx * dx + dy * dy + dz * dz < reach * reach;
-      b.i[count] = i;  // written always, kept only if touching: no branch to mispredict
-      b.j[count] = j;
-      b.slot[count] = s;
-      count += touching;
-      if (!touching) nl.xi_x[s] = nl.xi_y[s] = nl.xi_z[s] = 0.0f;
-    }
+// Appends the touching pairs of particle i with partners in [j_lo, j_hi) to b (slots s .. of
+// i's list, which ascend); contacts that ended lose their history.
+[[gnu::always_inline]] inline void collect(const ParticleStore& p, NeighbourList& nl,
+                                           ContactPairs& b, std::uint32_t i, std::uint32_t s,
+                                           std::uint32_t s_end, std::uint32_t j_hi) {
+  b.ensure(b.count + (s_end - s));
+  const double xi = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i];
+  std::size_t count = b.count;
+  for (; s < s_end; ++s) {
+    const std::uint32_t j = nl.partner[s];
+    if (j >= j_hi) break;  // later ranges, then walls
+    const double dx = xi - p.x[j], dy = yi - p.y[j], dz = zi - p.z[j];
+    const double reach = ri + double(p.radius[j]);
+    const bool touching = dx * dx + dy * dy + dz * dz < reach * reach;
+    b.i[count] = i;  // written always, kept only if touching: no branch to mispredict
+    b.j[count] = j;
+    b.slot[count] = s;
+    count += touching;
+    if (!touching) nl.xi_x[s] = nl.xi_y[s] = nl.xi_z[s] = 0.0f;
   }
+  b.count = count;
+}
+
+// Phase 1: collects the touching pairs of particles [first, ...) with partners below j_hi into
+// b until about kBatchTarget are found. Returns the end of the block.
+[[gnu::noinline]] std::uint32_t find_touching(const ParticleStore& p, NeighbourList& nl,
+                                              ContactPairs& b, std::uint32_t first,
+                                              std::uint32_t end, std::uint32_t j_hi) {
+  std::uint32_t i = first;
+  b.count = 0;
+  for (; i < end && b.count < kBatchTarget; ++i)
+    collect(p, nl, b, i, nl.offsets[i], nl.offsets[i + 1], j_hi);
   return i;
 }
 
 // Phase 2: the contact law on every collected pair, a vector of pairs at a time.
 template <bool kUniformMass>
-[[gnu::noinline]] void evaluate_pairs(const ParticleStore& p, NeighbourList& nl, PairBatch& b,
-                                      std::size_t count,
+[[gnu::noinline]] void evaluate_pairs(const ParticleStore& p, NeighbourList& nl, ContactPairs& b,
                                       const LinearSpringDashpot::Coefficients& law, double dt,
                                       double uniform_inv_mass) {
   std::size_t k = 0;
+  const std::size_t count = b.count;
   for (; k + simd::kWidth <= count; k += simd::kWidth)
     pair_contacts<simd::Batch, kUniformMass>(p, nl, b, k, law, dt, uniform_inv_mass);
   for (; k < count; ++k)
     pair_contacts<double, kUniformMass>(p, nl, b, k, law, dt, uniform_inv_mass);
 }
 
-// Phase 3: each particle of [first, last) sums its pairs in list order, then its walls.
-[[gnu::noinline]] void sum_forces(ParticleStore& p, NeighbourList& nl, const PairBatch& b,
-                                  std::size_t count, std::uint32_t first, std::uint32_t last,
-                                  const BoxWalls& walls,
+void evaluate(const ParticleStore& p, NeighbourList& nl, ContactPairs& b,
+              const LinearSpringDashpot::Coefficients& law, double dt, double uniform_inv_mass) {
+  if (uniform_inv_mass > 0.0) {
+    evaluate_pairs<true>(p, nl, b, law, dt, uniform_inv_mass);
+  } else {
+    evaluate_pairs<false>(p, nl, b, law, dt, 0.0);
+  }
+}
+
+// Read position in the buffered cross pairs of one boundary (a sequence of task buffers).
+struct CrossCursor {
+  const ContactPairs* t;
+  const ContactPairs* t_end;
+  std::size_t q;
+  bool at(std::uint32_t i) const { return t != t_end && t->i[q] == i; }
+  void next() {
+    if (++q < t->count) return;
+    q = 0;
+    for (++t; t != t_end && t->count == 0; ++t) {
+    }
+  }
+  void skip_below(std::uint32_t i) {
+    while (t != t_end && t->count == 0) ++t;
+    while (t != t_end && t->i[q] < i) next();
+  }
+};
+
+// Phase 3: each particle of [first, last) sums, after the contributions of its lower partners
+// already in p.f, p.t, its own pairs in list order (and gives each partner its share), then
+// its pairs with later ranges, then its walls.
+[[gnu::noinline]] void sum_forces(ParticleStore& p, NeighbourList& nl, const ContactPairs& b,
+                                  std::uint32_t first, std::uint32_t last, CrossCursor* cursors,
+                                  std::size_t cursor_count, const BoxWalls& walls,
                                   const LinearSpringDashpot::Coefficients& law, double dt) {
   const auto n = static_cast<std::uint32_t>(p.size());
+  const std::size_t count = b.count;
   std::size_t k = 0;
   for (std::uint32_t i = first; i < last; ++i) {
+    const std::uint32_t s_begin = nl.offsets[i], s_end = nl.offsets[i + 1];
+    // No partner of its own: the sum is complete (contributions of lower partners) or the
+    // zero that the list build wrote (lists do not change between builds).
+    if (s_end == s_begin) continue;
     Vec3<double> f{0.0, 0.0, 0.0}, t{0.0, 0.0, 0.0};
+    if (nl.has_lower[i]) {
+      f = {p.fx[i], p.fy[i], p.fz[i]};
+      t = {p.tx[i], p.ty[i], p.tz[i]};
+    }
     for (; k < count && b.i[k] == i; ++k) {
       f += Vec3<double>{b.fx[k], b.fy[k], b.fz[k]};
       t += Vec3<double>{b.tx[k], b.ty[k], b.tz[k]};
+      const std::uint32_t j = b.j[k];
+      p.fx[j] -= b.fx[k];
+      p.fy[j] -= b.fy[k];
+      p.fz[j] -= b.fz[k];
+      p.tx[j] += b.ux[k];
+      p.ty[j] += b.uy[k];
+      p.tz[j] += b.uz[k];
     }
-    const std::uint32_t s_begin = nl.offsets[i], s_end = nl.offsets[i + 1];
-    // No partner in the list: the force stays the zero that the list build wrote (lists do
-    // not change between builds), which saves the dilute majority a 48-byte store.
-    if (s_end == s_begin) continue;
+    for (std::size_t c = 0; c < cursor_count; ++c) {
+      for (CrossCursor& cur = cursors[c]; cur.at(i); cur.next()) {
+        const ContactPairs& x = *cur.t;
+        f += Vec3<double>{x.fx[cur.q], x.fy[cur.q], x.fz[cur.q]};
+        t += Vec3<double>{x.tx[cur.q], x.ty[cur.q], x.tz[cur.q]};
+      }
+    }
     if (nl.partner[s_end - 1] >= n) {
       std::uint32_t s = s_end;
       while (s > s_begin && nl.partner[s - 1] >= n) --s;
@@ -190,26 +274,120 @@ template <bool kUniformMass>
   }
 }
 
+// Cross pairs of a boundary are collected over windows of this many owners, one task each.
+constexpr std::uint32_t kWindowChunk = 4096;
+
+int range_count() {
+  const auto limit = static_cast<int>(
+      tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
+  return std::max(1, std::min(limit, tbb::this_task_arena::max_concurrency()));
+}
+
 }  // namespace
+
+void contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
+                  const LinearSpringDashpot::Coefficients& law, double dt, double uniform_inv_mass,
+                  ContactScratch& scratch) {
+  const auto n = static_cast<std::uint32_t>(p.size());
+  if (n == 0) return;
+  // Ranges of about equal work (particles + list slots); any cut gives the same results.
+  const auto ranges = static_cast<std::uint32_t>(std::min<std::size_t>(range_count(), n));
+  std::vector<std::uint32_t> bound(ranges + 1, n);
+  bound[0] = 0;
+  const double total = double(nl.offsets[n]) + double(n);
+  for (std::uint32_t r = 1; r < ranges; ++r) {
+    const double target = total * r / ranges;
+    std::uint32_t lo = bound[r - 1], hi = n;  // first i with offsets[i] + i >= target
+    while (lo < hi) {
+      const std::uint32_t mid = lo + (hi - lo) / 2;
+      if (double(nl.offsets[mid]) + double(mid) < target)
+        lo = mid + 1;
+      else
+        hi = mid;
+    }
+    bound[r] = lo;
+  }
+
+  // Cross pairs of boundary r (owner i < bound[r] <= partner j < bound[r + 1]): the owners lie
+  // within max_span below the boundary. Tasks [task_begin[r], task_begin[r + 1]).
+  std::vector<std::size_t> task_begin(ranges + 1, 0);
+  std::vector<std::uint32_t> window_lo(ranges, 0);
+  for (std::uint32_t r = 1; r < ranges; ++r) {
+    window_lo[r] = bound[r] > nl.max_span ? bound[r] - nl.max_span : 0;
+    task_begin[r + 1] = task_begin[r] + (bound[r] - window_lo[r] + kWindowChunk - 1) / kWindowChunk;
+  }
+  task_begin[0] = task_begin[1] = 0;
+  const std::size_t tasks = task_begin[ranges];
+  if (scratch.cross.size() < tasks) scratch.cross.resize(tasks);
+  std::vector<std::uint32_t> task_boundary(tasks);
+  for (std::uint32_t r = 1; r < ranges; ++r)
+    for (std::size_t t = task_begin[r]; t < task_begin[r + 1]; ++t) task_boundary[t] = r;
+  parallel_for(tbb::blocked_range<std::size_t>(0, tasks, 1), [&](const auto& tr) {
+    for (std::size_t t = tr.begin(); t != tr.end(); ++t) {
+      const std::uint32_t r = task_boundary[t];
+      const std::uint32_t i_lo = window_lo[r] + std::uint32_t(t - task_begin[r]) * kWindowChunk;
+      const std::uint32_t i_hi = std::min(bound[r], i_lo + kWindowChunk);
+      ContactPairs& b = scratch.cross[t];
+      b.count = 0;
+      for (std::uint32_t i = i_lo; i < i_hi; ++i) {
+        std::uint32_t s = nl.offsets[i];
+        const std::uint32_t s_end = nl.offsets[i + 1];
+        while (s < s_end && nl.partner[s] < bound[r]) ++s;
+        collect(p, nl, b, i, s, s_end, bound[r + 1]);
+      }
+      evaluate(p, nl, b, law, dt, uniform_inv_mass);
+    }
+  });
+
+  parallel_for(tbb::blocked_range<std::uint32_t>(0, ranges, 1), [&](const auto& rr) {
+    ContactPairs b;
+    std::vector<CrossCursor> cursors;
+    for (std::uint32_t r = rr.begin(); r != rr.end(); ++r) {
+      const std::uint32_t a = bound[r], e = bound[r + 1];
+      if (a == e) continue;
+      for (std::uint32_t i = a; i < e; ++i) {
+        if (!nl.has_lower[i]) continue;
+        p.fx[i] = p.fy[i] = p.fz[i] = 0.0;
+        p.tx[i] = p.ty[i] = p.tz[i] = 0.0;
+      }
+      // Contributions of the lower partners before the range come first, in ascending owner
+      // order (the buffers hold the pairs in that order).
+      for (std::size_t t = task_begin[r]; t < task_begin[r + 1]; ++t) {
+        const ContactPairs& x = scratch.cross[t];
+        for (std::size_t q = 0; q < x.count; ++q) {
+          const std::uint32_t j = x.j[q];
+          p.fx[j] -= x.fx[q];
+          p.fy[j] -= x.fy[q];
+          p.fz[j] -= x.fz[q];
+          p.tx[j] += x.ux[q];
+          p.ty[j] += x.uy[q];
+          p.tz[j] += x.uz[q];
+        }
+      }
+      cursors.clear();
+      for (std::uint32_t m = r + 1; m < ranges; ++m) {
+        const ContactPairs* base = scratch.cross.data();
+        const std::size_t first =
+            task_begin[m] + (a > window_lo[m] ? (a - window_lo[m]) / kWindowChunk : 0);
+        CrossCursor c{base + std::min(first, task_begin[m + 1]), base + task_begin[m + 1], 0};
+        c.skip_below(a);
+        cursors.push_back(c);
+      }
+      for (std::uint32_t first = a; first < e;) {
+        const std::uint32_t last = find_touching(p, nl, b, first, e, e);
+        evaluate(p, nl, b, law, dt, uniform_inv_mass);
+        sum_forces(p, nl, b, first, last, cursors.data(), cursors.size(), walls, law, dt);
+        first = last;
+      }
+    }
+  });
+}
 
 void contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
                   const LinearSpringDashpot::Coefficients& law, double dt,
                   double uniform_inv_mass) {
-  const auto n = static_cast<std::uint32_t>(p.size());
-  parallel_for(tbb::blocked_range<std::uint32_t>(0, n, 1024), [&](const auto& range) {
-    PairBatch b;
-    for (std::uint32_t first = range.begin(); first < range.end();) {
-      std::size_t count = 0;
-      const std::uint32_t last = find_touching(p, nl, b, first, range.end(), count);
-      if (uniform_inv_mass > 0.0) {
-        evaluate_pairs<true>(p, nl, b, count, law, dt, uniform_inv_mass);
-      } else {
-        evaluate_pairs<false>(p, nl, b, count, law, dt, 0.0);
-      }
-      sum_forces(p, nl, b, count, first, last, walls, law, dt);
-      first = last;
-    }
-  });
+  ContactScratch scratch;
+  contact_pass(p, nl, walls, law, dt, uniform_inv_mass, scratch);
 }
 
 }  // namespace pollen

@@ -1,4 +1,7 @@
 #pragma once
+#include <cstdint>
+#include <vector>
+
 #include "kernels/contact/linear_spring_dashpot.hpp"
 #include "src/dem/box_walls.hpp"
 #include "src/dem/neighbour_list.hpp"
@@ -6,12 +9,34 @@
 
 namespace pollen {
 
+/// Touching pairs with their evaluated contact (structure of arrays, `count` entries used).
+struct ContactPairs {
+  std::vector<std::uint32_t> i, j, slot;
+  std::vector<double> fx, fy, fz;  // force on i [N]; j gets the opposite
+  std::vector<double> tx, ty, tz;  // torque on i [N m]
+  std::vector<double> ux, uy, uz;  // torque on j [N m]
+  std::size_t count = 0;
+  void ensure(std::size_t n);
+  std::size_t bytes() const;
+};
+
+/// Buffers the contact pass keeps between calls (pairs that cross the boundary of two of the
+/// parallel ranges, evaluated before the ranges run).
+struct ContactScratch {
+  std::vector<ContactPairs> cross;
+  std::size_t bytes() const;
+};
+
 /// Contact forces and torques on every particle from its neighbour-list partners (particles
 /// and walls), written to p.f*, p.t* for the particles that have partners; the others keep the
 /// zero force written at the list build (DemSystem::rebuild), since lists are fixed between
-/// builds; updates the tangential history in `nl`. Parallel over
-/// particles; each particle sums its own contacts in slot order. `uniform_inv_mass` > 0 says
-/// that every particle has that inverse mass [1/kg] (a faster path with identical results).
+/// builds; updates the tangential history in `nl`. Each pair is evaluated once (Newton's third
+/// law); each particle's force is summed in ascending partner order, then its walls, whatever
+/// the thread count. `uniform_inv_mass` > 0 says that every particle has that inverse mass
+/// [1/kg] (a faster path with identical results).
+void contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
+                  const LinearSpringDashpot::Coefficients& law, double dt, double uniform_inv_mass,
+                  ContactScratch& scratch);
 void contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
                   const LinearSpringDashpot::Coefficients& law, double dt,
                   double uniform_inv_mass = 0.0);

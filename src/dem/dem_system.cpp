@@ -37,7 +37,8 @@ void DemSystem::prepare_neighbours() {
 }
 
 void DemSystem::compute_forces() {
-  contact_pass(m_p, m_list, m_config.box, m_law, m_config.dt, m_uniform_inv_mass);
+  contact_pass(m_p, m_list, m_config.box, m_law, m_config.dt, m_uniform_inv_mass,
+               m_contact_scratch);
 }
 
 void DemSystem::integrate() {
@@ -157,12 +158,13 @@ std::size_t DemSystem::pair_contacts() const {
       if (dx * dx + dy * dy + dz * dz < reach * reach) ++slots;
     }
   }
-  return slots / 2;
+  return slots;  // half list: each pair once
 }
 
 std::size_t DemSystem::bytes() const {
   return m_p.bytes() + m_cells.bytes() + m_list.bytes() + m_old_list.bytes() +
-         m_keys.capacity() * 8 + m_new_of_old.capacity() * 4 + m_permute_tmp.capacity() * 8;
+         m_keys.capacity() * 8 + m_new_of_old.capacity() * 4 + m_permute_tmp.capacity() * 8 +
+         m_contact_scratch.bytes();
 }
 
 }  // namespace pollen

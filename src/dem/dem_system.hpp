@@ -10,6 +10,7 @@
 #include "kernels/contact/linear_spring_dashpot.hpp"
 #include "kernels/vec3.hpp"
 #include "src/dem/box_walls.hpp"
+#include "src/dem/contact_pass.hpp"
 #include "src/dem/neighbour_list.hpp"
 #include "src/particles/cell_list.hpp"
 #include "src/particles/particle_store.hpp"
@@ -74,6 +75,7 @@ class DemSystem {
   CellList m_cells;
   NeighbourList m_list, m_old_list;
   NeighbourBuildScratch m_build_scratch;
+  ContactScratch m_contact_scratch;
   std::vector<std::uint64_t> m_keys;
   std::vector<std::uint32_t> m_new_of_old;
   std::vector<std::uint8_t> m_removed;

@@ -28,21 +28,19 @@ EnergyBudget energy_budget(const DemSystem& dem) {
     for (std::uint32_t s = nl.offsets[i]; s < nl.offsets[i + 1]; ++s) {
       const std::uint32_t j = nl.partner[s];
       double delta;
-      double share;  // a pair appears in both lists: half the energy each
       if (j < n) {
         const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
         delta = r + double(p.radius[j]) - std::sqrt(dx * dx + dy * dy + dz * dz);
-        share = 0.5;
       } else {
         const unsigned w = j - n;
         const double pos[3] = {p.x[i], p.y[i], p.z[i]};
         delta = r - box.gap(w, pos[BoxWalls::axis(w)]);
-        share = 1.0;
       }
       if (delta <= 0.0) continue;
       const double xi2 = double(nl.xi_x[s]) * nl.xi_x[s] + double(nl.xi_y[s]) * nl.xi_y[s] +
                          double(nl.xi_z[s]) * nl.xi_z[s];
-      e.elastic += share * 0.5 * (law.k_n * delta * delta + law.k_t * xi2);
+      e.elastic += 0.5 *  // half list: each pair once
+                   (law.k_n * delta * delta + law.k_t * xi2);
     }
   }
   return e;

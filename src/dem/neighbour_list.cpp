@@ -10,7 +10,19 @@ namespace pollen {
 
 std::size_t NeighbourList::bytes() const {
   return offsets.capacity() * 4 + partner.capacity() * 4 +
-         (xi_x.capacity() + xi_y.capacity() + xi_z.capacity()) * 4;
+         (xi_x.capacity() + xi_y.capacity() + xi_z.capacity()) * 4 + has_lower.capacity();
+}
+
+std::size_t NeighbourList::find(std::uint32_t i, std::uint32_t j, double& sign) const {
+  const auto n = static_cast<std::uint32_t>(particles());
+  sign = 1.0;
+  if (j < n && j < i) {
+    std::swap(i, j);
+    sign = -1.0;
+  }
+  for (std::uint32_t s = offsets[i]; s < offsets[i + 1]; ++s)
+    if (partner[s] == j) return s;
+  return slots();
 }
 
 void NeighbourList::clear_history() {
@@ -22,23 +34,29 @@ void NeighbourList::clear_history() {
 namespace {
 constexpr std::size_t kCellsPerChunk = 512;
 
-// Appends to `partners` the neighbours of particle i found in the given rows, then its walls.
-void find_partners(const ParticleStore& p, std::uint32_t i, const CellList::RowCursor::Range* rows,
+// Appends to `partners` the neighbours j > i of particle i found in the given rows, then its
+// walls; returns whether some neighbour j < i exists.
+bool find_partners(const ParticleStore& p, std::uint32_t i, const CellList::RowCursor::Range* rows,
                    unsigned row_count, const BoxWalls& walls, double skin,
                    std::vector<std::uint32_t>& partners, std::uint32_t n) {
   const double xi = p.x[i], yi = p.y[i], zi = p.z[i];
-  const double reach_i = double(p.radius[i]) + skin;
+  const double r_i = p.radius[i], reach_i = r_i + skin;
+  bool lower = false;
   for (unsigned r = 0; r < row_count; ++r) {
     for (std::uint32_t j = rows[r].begin; j < rows[r].end; ++j) {
       const double dx = xi - p.x[j], dy = yi - p.y[j], dz = zi - p.z[j];
-      const double reach = reach_i + double(p.radius[j]);
-      if (dx * dx + dy * dy + dz * dz < reach * reach && j != i) partners.push_back(j);
+      // The same bits from either side, so that has_lower agrees with the partner's list.
+      const double reach = (r_i + double(p.radius[j])) + skin;
+      const bool near = dx * dx + dy * dy + dz * dz < reach * reach;
+      if (near && j > i) partners.push_back(j);
+      lower |= near && j < i;
     }
   }
   const double pos[3] = {xi, yi, zi};
   for (unsigned w = 0; w < BoxWalls::kCount; ++w) {
     if (walls.gap(w, pos[BoxWalls::axis(w)]) < reach_i) partners.push_back(n + w);
   }
+  return lower;
 }
 }  // namespace
 
@@ -52,6 +70,7 @@ void build_neighbour_list(const ParticleStore& p, const CellList& cells, const B
   const std::size_t chunks = (n_cells + kCellsPerChunk - 1) / kCellsPerChunk;
   scratch.chunk_partners.resize(chunks);
   out.offsets.assign(std::size_t{n} + 1, 0);
+  out.has_lower.resize(n);
 
   // Pass 1: partners per chunk of cells (each chunk's particles are contiguous).
   parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const auto& r) {
@@ -65,7 +84,7 @@ void build_neighbour_list(const ParticleStore& p, const CellList& cells, const B
         const unsigned row_count = cursor.rows(c, rows);
         for (std::uint32_t i = cells.cell_begin(c); i < cells.cell_end(c); ++i) {
           const std::size_t before = partners.size();
-          find_partners(p, i, rows.data(), row_count, walls, skin, partners, n);
+          out.has_lower[i] = find_partners(p, i, rows.data(), row_count, walls, skin, partners, n);
           out.offsets[i + 1] = static_cast<std::uint32_t>(partners.size() - before);
         }
       }
@@ -88,25 +107,49 @@ void build_neighbour_list(const ParticleStore& p, const CellList& cells, const B
       std::copy(partners.begin(), partners.end(), out.partner.begin() + out.offsets[first]);
     }
   });
-  parallel_for(tbb::blocked_range<std::uint32_t>(0, n, 4096), [&](const auto& r) {
-    for (std::uint32_t i = r.begin(); i != r.end(); ++i) {
-      const std::uint32_t s_begin = out.offsets[i], s_end = out.offsets[i + 1];
-      for (std::uint32_t s = s_begin; s < s_end; ++s) {
-        out.xi_x[s] = out.xi_y[s] = out.xi_z[s] = 0.0f;
-      }
-      if (n_old == 0 || old_of_new.empty()) continue;
-      const std::uint32_t o = old_of_new[i];
+  out.max_span = parallel_reduce(
+      tbb::blocked_range<std::uint32_t>(0, n, 4096), std::uint32_t{0},
+      [&](const auto& r, std::uint32_t span) {
+        for (std::uint32_t i = r.begin(); i != r.end(); ++i) {
+          const std::uint32_t s_begin = out.offsets[i], s_end = out.offsets[i + 1];
+          std::fill(out.xi_x.begin() + s_begin, out.xi_x.begin() + s_end, 0.0f);
+          std::fill(out.xi_y.begin() + s_begin, out.xi_y.begin() + s_end, 0.0f);
+          std::fill(out.xi_z.begin() + s_begin, out.xi_z.begin() + s_end, 0.0f);
+          for (std::uint32_t s = s_begin; s < s_end && out.partner[s] < n; ++s)
+            span = std::max(span, out.partner[s] - i);
+        }
+        return span;
+      },
+      [](std::uint32_t a, std::uint32_t b) { return std::max(a, b); });
+  (void)old_of_new;  // the carry-over walks the old list and needs only new_of_old
+  if (n_old == 0 || new_of_old.empty()) return;
+  // Each old pair with history moves to the list of its new lower index, negated if the order
+  // of the two flipped. Pairs are unique, so every new slot is written at most once.
+  parallel_for(tbb::blocked_range<std::uint32_t>(0, n_old, 4096), [&](const auto& r) {
+    for (std::uint32_t o = r.begin(); o != r.end(); ++o) {
+      const std::uint32_t a = new_of_old[o];
+      if (a == kRemoved) continue;
       for (std::uint32_t t = old.offsets[o]; t < old.offsets[o + 1]; ++t) {
         if (old.xi_x[t] == 0.0f && old.xi_y[t] == 0.0f && old.xi_z[t] == 0.0f) continue;
         const std::uint32_t q_old = old.partner[t];
-        const std::uint32_t q =
-            q_old < n_old ? new_of_old[q_old] : n + (q_old - n_old);  // walls keep their number
-        if (q == kRemoved) continue;
-        for (std::uint32_t s = s_begin; s < s_end; ++s) {
+        std::uint32_t owner = a, q;
+        float sign = 1.0f;
+        if (q_old < n_old) {
+          q = new_of_old[q_old];
+          if (q == kRemoved) continue;
+          if (q < a) {
+            owner = q;
+            q = a;
+            sign = -1.0f;
+          }
+        } else {
+          q = n + (q_old - n_old);  // walls keep their number
+        }
+        for (std::uint32_t s = out.offsets[owner]; s < out.offsets[owner + 1]; ++s) {
           if (out.partner[s] == q) {
-            out.xi_x[s] = old.xi_x[t];
-            out.xi_y[s] = old.xi_y[t];
-            out.xi_z[s] = old.xi_z[t];
+            out.xi_x[s] = sign * old.xi_x[t];
+            out.xi_y[s] = sign * old.xi_y[t];
+            out.xi_z[s] = sign * old.xi_z[t];
             break;
           }
         }

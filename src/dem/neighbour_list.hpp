@@ -1,14 +1,17 @@
 #pragma once
 // Verlet neighbour list with contact history, in CSR form over the cell-sorted particles.
 // Slot s of particle i holds a partner p = partner[s]: p < n is a particle, p >= n is box wall
-// p - n. Partners come in ascending order, so the walls are last. Every pair appears in the
-// lists of both particles (full list): each particle gathers its own force, in a fixed order,
-// without atomics, which makes the result independent of the thread count.
+// p - n. Partners come in ascending order, so the walls are last. Each particle pair appears
+// once, in the list of its lower index (half list, j > i): the contact pass evaluates it once
+// and gives the partner the opposite force (Newton's third law); every particle still sums its
+// contributions in ascending partner order, so the result does not depend on the thread count
+// (contact_pass.cpp).
 //
 // The list holds every partner closer than r_i + r_j + skin at build time; it stays valid
 // until some particle may have moved skin / 2 (DemSystem tracks a bound on that).
 //
-// xi is the tangential spring stretch of the contact seen from i [m]. It is float: the
+// xi is the tangential spring stretch of the contact seen from the owner i (the partner's is
+// -xi) [m], one per pair. It is float: the
 // stretch needs precision relative to itself (its per-step increments in a resolved contact
 // are above 1e-3 of it), not relative to the box as positions do.
 #include <cstdint>
@@ -24,6 +27,12 @@ struct NeighbourList {
   std::vector<std::uint32_t> offsets;  // size n + 1
   std::vector<std::uint32_t> partner;
   std::vector<float> xi_x, xi_y, xi_z;  // tangential spring stretch [m]
+  std::vector<std::uint8_t> has_lower;  // 1: the particle is a partner in some lower list
+  std::uint32_t max_span = 0;           // largest j - i over the particle pairs
+
+  /// Slot of the pair (i, j) (either order; j may be a wall n + w), or slots() if none;
+  /// `sign` is +1 if the stored stretch is seen from i, -1 if from j.
+  std::size_t find(std::uint32_t i, std::uint32_t j, double& sign) const;
 
   std::size_t particles() const { return offsets.empty() ? 0 : offsets.size() - 1; }
   std::size_t slots() const { return partner.size(); }

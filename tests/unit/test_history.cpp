@@ -7,14 +7,15 @@
 namespace pollen::test {
 namespace {
 
-// Stretch stored for the contact (id a) -> (id b), or NaN if the pair has no slot.
+// Stretch of the contact (id a) -> (id b) seen from a, or NaN if the pair has no slot.
 double stretch(const DemSystem& dem, std::uint32_t a, std::uint32_t b) {
   const auto& p = dem.particles();
   const auto& nl = dem.neighbours();
-  const std::size_t i = index_of(p, a), j = index_of(p, b);
-  for (std::uint32_t s = nl.offsets[i]; s < nl.offsets[i + 1]; ++s)
-    if (nl.partner[s] == j) return nl.xi_x[s];
-  return std::nan("");
+  const auto i = static_cast<std::uint32_t>(index_of(p, a));
+  const auto j = static_cast<std::uint32_t>(index_of(p, b));
+  double sign = 1.0;  // the list holds the pair once, seen from its lower index
+  const std::size_t s = nl.find(i, j, sign);
+  return s < nl.slots() ? sign * nl.xi_x[s] : std::nan("");
 }
 
 TEST(ContactHistory, SurvivesResortAndRemovalAndEndsWithContact) {
@@ -37,7 +38,7 @@ TEST(ContactHistory, SurvivesResortAndRemovalAndEndsWithContact) {
   const double before = stretch(dem, 2, 0);
   ASSERT_FALSE(std::isnan(before));
   ASSERT_NE(before, 0.0);
-  EXPECT_EQ(stretch(dem, 0, 2), -before);  // each side holds its own, opposite stretch
+  EXPECT_EQ(stretch(dem, 0, 2), -before);  // seen from the other side: the opposite stretch
 
   // Remove id 1 (the far particle): forces a re-sort and compaction; the history moves along.
   std::vector<std::uint8_t> mask(dem.particles().size(), 0);

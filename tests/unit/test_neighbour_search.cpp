@@ -28,8 +28,11 @@ PartnerSet from_list(const DemSystem& dem) {
   for (std::uint32_t i = 0; i < n; ++i) {
     for (std::uint32_t s = nl.offsets[i]; s < nl.offsets[i + 1]; ++s) {
       const std::uint32_t j = nl.partner[s];
+      EXPECT_GT(j, i) << "half list: partners above the owner only";
       const bool inserted = out.insert({p.id[i], j < n ? p.id[j] : kWallTag + (j - n)}).second;
       EXPECT_TRUE(inserted) << "duplicate partner";
+      if (j < n) EXPECT_TRUE(out.insert({p.id[j], p.id[i]}).second) << "pair listed twice";
+      if (j < n) EXPECT_TRUE(nl.has_lower[j]) << "partner not flagged";
       if (s > nl.offsets[i]) EXPECT_LT(nl.partner[s - 1], j) << "partners must ascend";
     }
   }
