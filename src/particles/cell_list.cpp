@@ -15,12 +15,18 @@ namespace pollen {
 CellGrid CellGrid::over_box(const BoxWalls& box, double cell_size) {
   if (!(cell_size > 0.0)) throw std::invalid_argument("cell size must be positive");
   CellGrid g;
-  g.origin = box.lo;
   g.inv_h = 1.0 / cell_size;
+  std::array<std::uint64_t, 3> cells{};
   for (unsigned a = 0; a < 3; ++a) {
     const double extent = box.hi[a] - box.lo[a];
-    g.dims[a] =
+    cells[a] =
         std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::floor(extent / cell_size)));
+  }
+  std::stable_sort(g.axis.begin(), g.axis.end(),
+                   [&](unsigned a, unsigned b) { return cells[a] < cells[b]; });
+  for (unsigned d = 0; d < 3; ++d) {
+    g.dims[d] = cells[g.axis[d]];
+    g.origin[d] = box.lo[g.axis[d]];
   }
   // Cells may be larger than cell_size (floor) but never smaller, so neighbours stay adjacent.
   if (g.cell_count() >= (std::uint64_t{1} << 62))
@@ -84,9 +90,10 @@ std::size_t CellList::bytes() const {
 
 namespace {
 // Start key of neighbour row r (dz = r / 3 - 1, dy = r % 3 - 1) of the cell with key k and
-// x-index ix, in signed arithmetic and without clamping in y and z. It never decreases as k grows
-// (the x clamp subtracts at most the 1 that the key step adds), which is what lets a cursor move
-// only forward; rows outside the grid are skipped by the caller.
+// index ix along the fastest key dimension ("x" below), in signed arithmetic and without
+// clamping in the other two. It never decreases as k grows (the x clamp subtracts at most the 1
+// that the key step adds), which is what lets a cursor move only forward; rows outside the grid
+// are skipped by the caller.
 std::int64_t row_start(const CellGrid& g, std::uint64_t k, std::uint64_t ix, unsigned r) {
   const auto nx = static_cast<std::int64_t>(g.dims[0]);
   const auto nxy = nx * static_cast<std::int64_t>(g.dims[1]);

@@ -1,14 +1,14 @@
 #pragma once
 // Sorted cell list over a compressed (hashed) cell index. Cells are cubes of side h >= the
-// largest contact distance; a cell's key is its linear index (x fastest) in the virtual grid
-// over the box. Only occupied cells are stored, as a sorted key array with CSR offsets into
-// the cell-sorted particles: for 26.7 million 70 um particles in the paper's box the virtual
-// grid has 3.7e9 cells, which a dense array could not hold, while this needs 12 bytes per
-// occupied cell at most.
+// largest contact distance; a cell's key is its linear index in the virtual grid over the box
+// (fastest dimension: the box axis with the fewest cells, see CellGrid). Only occupied cells are
+// stored, as a sorted key array with CSR offsets into the cell-sorted particles: for 26.7 million
+// 70 um particles in the paper's box the virtual grid has 3.7e9 cells, which a dense array could
+// not hold, while this needs 12 bytes per occupied cell at most.
 //
 // Neighbour rows: the 27 neighbours of a cell are 9 runs of 3 consecutive keys ("rows" along
-// x), so each row is one contiguous range of sorted particles, found by a cursor that only
-// moves forward as the cells are visited in key order.
+// the fastest key dimension), so each row is one contiguous range of sorted particles, found
+// by a cursor that only moves forward as the cells are visited in key order.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -18,24 +18,32 @@
 
 namespace pollen {
 
+// Key dimensions run from fastest (0) to slowest (2); `axis[d]` is the box axis of dimension d,
+// ordered by cell count (fewest cells fastest). Then the index distance between neighbours,
+// one plane of the slowest dimension, is as small as the box allows: for a flat bed the
+// partners of a particle lie a few thousand particles away instead of a whole horizontal
+// layer (cache reuse, and few pairs across the contact pass's parallel ranges).
 struct CellGrid {
-  std::array<double, 3> origin{};
+  std::array<double, 3> origin{};  // per key dimension
   double inv_h = 1.0;
-  std::array<std::uint64_t, 3> dims{1, 1, 1};
+  std::array<std::uint64_t, 3> dims{1, 1, 1};  // per key dimension
+  std::array<unsigned, 3> axis{0, 1, 2};
 
   static CellGrid over_box(const BoxWalls& box, double cell_size);
   std::uint64_t cell_count() const { return dims[0] * dims[1] * dims[2]; }
-  std::uint64_t coord(unsigned axis, double p) const {
-    const double c = (p - origin[axis]) * inv_h;
-    if (!(c > 0.0)) return 0;                                         // also catches NaN
-    if (c >= static_cast<double>(dims[axis])) return dims[axis] - 1;  // clamp before converting
+  /// Cell index along key dimension d of the coordinate p along box axis axis[d].
+  std::uint64_t coord(unsigned d, double p) const {
+    const double c = (p - origin[d]) * inv_h;
+    if (!(c > 0.0)) return 0;                                   // also catches NaN
+    if (c >= static_cast<double>(dims[d])) return dims[d] - 1;  // clamp before converting
     return static_cast<std::uint64_t>(c);
   }
-  std::uint64_t key(std::uint64_t ix, std::uint64_t iy, std::uint64_t iz) const {
-    return (iz * dims[1] + iy) * dims[0] + ix;
+  std::uint64_t key(std::uint64_t i0, std::uint64_t i1, std::uint64_t i2) const {
+    return (i2 * dims[1] + i1) * dims[0] + i0;
   }
   std::uint64_t key_of(double px, double py, double pz) const {
-    return key(coord(0, px), coord(1, py), coord(2, pz));
+    const double q[3] = {px, py, pz};
+    return key(coord(0, q[axis[0]]), coord(1, q[axis[1]]), coord(2, q[axis[2]]));
   }
   /// Number of bits needed for keys in [0, cell_count()] (cell_count() itself marks removed
   /// particles, which then sort to the end).

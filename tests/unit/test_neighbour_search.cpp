@@ -124,10 +124,11 @@ TEST(NeighbourSearch, FullScaleVirtualGridOf3Point7BillionCells) {
 
 TEST(NeighbourSearch, ConsecutiveKeysAcrossRowEndsAreNotNeighbours) {
   // One cell row per x-extent: a particle in the last x-cell of row (y, z) and one in the first
-  // x-cell of row (y + 1, z) have consecutive keys but are a box length apart.
+  // x-cell of row (y + 1, z) have consecutive keys but are a box length apart. (x has the
+  // fewest cells, so it is the fastest key dimension.)
   ParticleStore p;
   BoxWalls box;
-  box.hi = {1e-3, 0.3e-3, 0.1e-3};
+  box.hi = {1e-3, 1.2e-3, 1.1e-3};
   const double r = 20e-6;
   std::uint32_t id = 0;
   for (int row = 0; row < 3; ++row) {
@@ -136,7 +137,21 @@ TEST(NeighbourSearch, ConsecutiveKeysAcrossRowEndsAreNotNeighbours) {
     p.add(5e-6, y + 1e-6, 0.05e-3, r, 1e-10, id++);
     p.add(5e-6 + 2 * r, y, 0.05e-3, r, 1e-10, id++);
   }
+  EXPECT_EQ(CellGrid::over_box(box, 2 * r + 5e-6).axis[0], 0u);
   check(std::move(p), box, 5e-6);
+}
+
+TEST(NeighbourSearch, FastestKeyDimensionIsTheAxisWithFewestCells) {
+  BoxWalls box;
+  box.hi = {3e-3, 2e-3, 1e-3};
+  const CellGrid g = CellGrid::over_box(box, 1e-4);
+  EXPECT_EQ(g.axis[0], 2u);
+  EXPECT_EQ(g.axis[1], 1u);
+  EXPECT_EQ(g.axis[2], 0u);
+  EXPECT_LT(g.dims[0], g.dims[1]);
+  EXPECT_LT(g.dims[1], g.dims[2]);
+  // Keys follow the permuted dimensions: one step along z is one key.
+  EXPECT_EQ(g.key_of(1.05e-3, 0.55e-3, 0.25e-3) + 1, g.key_of(1.05e-3, 0.55e-3, 0.35e-3));
 }
 
 }  // namespace
