@@ -41,6 +41,7 @@ std::size_t ContactPairs::bytes() const {
 std::size_t ContactScratch::bytes() const {
   std::size_t b = 0;
   for (const auto& c : cross) b += c.bytes();
+  for (const auto& c : own) b += c.bytes();
   return b;
 }
 
@@ -57,7 +58,7 @@ struct Own {  // particle i's state, broadcast to every lane
 // division per pair are saved. Lanes are independent and the vector body rounds exactly as the
 // scalar tail (only + - * / sqrt and selects), so which lane or tail a pair lands in does not
 // change its result.
-template <class T, bool kUniformMass>
+template <class T, bool kUniformMass, bool kPartnerTorque>
 [[gnu::always_inline]] inline void pair_contacts(const ParticleStore& p, NeighbourList& nl,
                                                  ContactPairs& b, std::size_t k,
                                                  const LinearSpringDashpot::Coefficients& law,
@@ -109,9 +110,11 @@ template <class T, bool kUniformMass>
   lane.store(b.tx.data(), res.torque.x);
   lane.store(b.ty.data(), res.torque.y);
   lane.store(b.tz.data(), res.torque.z);
-  lane.store(b.ux.data(), r_j * res.lever.x);
-  lane.store(b.uy.data(), r_j * res.lever.y);
-  lane.store(b.uz.data(), r_j * res.lever.z);
+  if constexpr (kPartnerTorque) {
+    lane.store(b.ux.data(), r_j * res.lever.x);
+    lane.store(b.uy.data(), r_j * res.lever.y);
+    lane.store(b.uz.data(), r_j * res.lever.z);
+  }
 }
 
 // Contact of i with box wall `wall` (infinite mass, at rest), history slot s.
@@ -174,24 +177,29 @@ constexpr std::size_t kBatchTarget = 512;
 }
 
 // Phase 2: the contact law on every collected pair, a vector of pairs at a time.
-template <bool kUniformMass>
+template <bool kUniformMass, bool kPartnerTorque>
 [[gnu::noinline]] void evaluate_pairs(const ParticleStore& p, NeighbourList& nl, ContactPairs& b,
                                       const LinearSpringDashpot::Coefficients& law, double dt,
                                       double uniform_inv_mass) {
   std::size_t k = 0;
   const std::size_t count = b.count;
   for (; k + simd::kWidth <= count; k += simd::kWidth)
-    pair_contacts<simd::Batch, kUniformMass>(p, nl, b, k, law, dt, uniform_inv_mass);
+    pair_contacts<simd::Batch, kUniformMass, kPartnerTorque>(p, nl, b, k, law, dt,
+                                                             uniform_inv_mass);
   for (; k < count; ++k)
-    pair_contacts<double, kUniformMass>(p, nl, b, k, law, dt, uniform_inv_mass);
+    pair_contacts<double, kUniformMass, kPartnerTorque>(p, nl, b, k, law, dt, uniform_inv_mass);
 }
 
 void evaluate(const ParticleStore& p, NeighbourList& nl, ContactPairs& b,
-              const LinearSpringDashpot::Coefficients& law, double dt, double uniform_inv_mass) {
-  if (uniform_inv_mass > 0.0) {
-    evaluate_pairs<true>(p, nl, b, law, dt, uniform_inv_mass);
+              const LinearSpringDashpot::Coefficients& law, double dt, double uniform_inv_mass,
+              bool uniform_radius) {
+  // Equal radii: the partner's torque equals the owner's (r_j lever = r_i lever), not stored.
+  if (uniform_inv_mass > 0.0 && uniform_radius) {
+    evaluate_pairs<true, false>(p, nl, b, law, dt, uniform_inv_mass);
+  } else if (uniform_inv_mass > 0.0) {
+    evaluate_pairs<true, true>(p, nl, b, law, dt, uniform_inv_mass);
   } else {
-    evaluate_pairs<false>(p, nl, b, law, dt, 0.0);
+    evaluate_pairs<false, true>(p, nl, b, law, dt, 0.0);
   }
 }
 
@@ -215,63 +223,99 @@ struct CrossCursor {
 
 // Phase 3: each particle of [first, last) sums, after the contributions of its lower partners
 // already in p.f, p.t, its own pairs in list order (and gives each partner its share), then
-// its pairs with later ranges, then its walls.
-[[gnu::noinline]] void sum_forces(ParticleStore& p, NeighbourList& nl, const ContactPairs& b,
-                                  std::uint32_t first, std::uint32_t last, CrossCursor* cursors,
-                                  std::size_t cursor_count, const BoxWalls& walls,
-                                  const LinearSpringDashpot::Coefficients& law, double dt) {
+// its pairs with later ranges, then its walls. Torques first, then forces and walls: one
+// component set at a time keeps the loop's pointers in registers.
+//   a*: the particle sums (p.t or p.f); own*: the pair values for the owner; other*: for the
+//   partner (added; for forces the owner's value is subtracted instead).
+template <bool kForce>
+[[gnu::always_inline]] inline void sum_part(
+    double* __restrict ax, double* __restrict ay, double* __restrict az,
+    const double* __restrict own_x, const double* __restrict own_y, const double* __restrict own_z,
+    const double* __restrict other_x, const double* __restrict other_y,
+    const double* __restrict other_z, const std::uint32_t* __restrict bi,
+    const std::uint32_t* __restrict bj, std::size_t count, std::uint32_t first, std::uint32_t last,
+    const std::uint32_t* __restrict offsets, const std::uint8_t* __restrict has_lower,
+    CrossCursor* cursors, std::size_t cursor_count, ParticleStore& p, NeighbourList& nl,
+    const BoxWalls& walls, const LinearSpringDashpot::Coefficients& law, double dt) {
   const auto n = static_cast<std::uint32_t>(p.size());
-  const std::size_t count = b.count;
   std::size_t k = 0;
   for (std::uint32_t i = first; i < last; ++i) {
-    const std::uint32_t s_begin = nl.offsets[i], s_end = nl.offsets[i + 1];
+    const std::uint32_t s_begin = offsets[i], s_end = offsets[i + 1];
     // No partner of its own: the sum is complete (contributions of lower partners) or the
     // zero that the list build wrote (lists do not change between builds).
     if (s_end == s_begin) continue;
-    Vec3<double> f{0.0, 0.0, 0.0}, t{0.0, 0.0, 0.0};
-    if (nl.has_lower[i]) {
-      f = {p.fx[i], p.fy[i], p.fz[i]};
-      t = {p.tx[i], p.ty[i], p.tz[i]};
-    }
-    for (; k < count && b.i[k] == i; ++k) {
-      f += Vec3<double>{b.fx[k], b.fy[k], b.fz[k]};
-      t += Vec3<double>{b.tx[k], b.ty[k], b.tz[k]};
-      const std::uint32_t j = b.j[k];
-      p.fx[j] -= b.fx[k];
-      p.fy[j] -= b.fy[k];
-      p.fz[j] -= b.fz[k];
-      p.tx[j] += b.ux[k];
-      p.ty[j] += b.uy[k];
-      p.tz[j] += b.uz[k];
+    Vec3<double> a{0.0, 0.0, 0.0};
+    if (has_lower[i]) a = {ax[i], ay[i], az[i]};
+    for (; k < count && bi[k] == i; ++k) {
+      a += Vec3<double>{own_x[k], own_y[k], own_z[k]};
+      const std::uint32_t j = bj[k];
+      if constexpr (kForce) {
+        ax[j] -= own_x[k];
+        ay[j] -= own_y[k];
+        az[j] -= own_z[k];
+      } else {
+        ax[j] += other_x[k];
+        ay[j] += other_y[k];
+        az[j] += other_z[k];
+      }
     }
     for (std::size_t c = 0; c < cursor_count; ++c) {
       for (CrossCursor& cur = cursors[c]; cur.at(i); cur.next()) {
         const ContactPairs& x = *cur.t;
-        f += Vec3<double>{x.fx[cur.q], x.fy[cur.q], x.fz[cur.q]};
-        t += Vec3<double>{x.tx[cur.q], x.ty[cur.q], x.tz[cur.q]};
+        if constexpr (kForce) {
+          a += Vec3<double>{x.fx[cur.q], x.fy[cur.q], x.fz[cur.q]};
+        } else {
+          a += Vec3<double>{x.tx[cur.q], x.ty[cur.q], x.tz[cur.q]};
+        }
       }
     }
-    if (nl.partner[s_end - 1] >= n) {
-      std::uint32_t s = s_end;
-      while (s > s_begin && nl.partner[s - 1] >= n) --s;
-      const Own own{{p.x[i], p.y[i], p.z[i]},
-                    {p.vx[i], p.vy[i], p.vz[i]},
-                    {p.wx[i], p.wy[i], p.wz[i]},
-                    double(p.radius[i]),
-                    double(p.inv_mass[i])};
-      for (; s < s_end; ++s) {
-        const auto r = wall_contact(nl, s, nl.partner[s] - n, walls, own, law, dt);
-        f += r.force;
-        t += r.torque;
+    if constexpr (kForce) {
+      if (nl.partner[s_end - 1] >= n) {
+        std::uint32_t s = s_end;
+        while (s > s_begin && nl.partner[s - 1] >= n) --s;
+        const Own own{{p.x[i], p.y[i], p.z[i]},
+                      {p.vx[i], p.vy[i], p.vz[i]},
+                      {p.wx[i], p.wy[i], p.wz[i]},
+                      double(p.radius[i]),
+                      double(p.inv_mass[i])};
+        Vec3<double> t{p.tx[i], p.ty[i], p.tz[i]};
+        for (; s < s_end; ++s) {
+          const auto r = wall_contact(nl, s, nl.partner[s] - n, walls, own, law, dt);
+          a += r.force;
+          t += r.torque;
+        }
+        p.tx[i] = t.x;
+        p.ty[i] = t.y;
+        p.tz[i] = t.z;
       }
     }
-    p.fx[i] = f.x;
-    p.fy[i] = f.y;
-    p.fz[i] = f.z;
-    p.tx[i] = t.x;
-    p.ty[i] = t.y;
-    p.tz[i] = t.z;
+    ax[i] = a.x;
+    ay[i] = a.y;
+    az[i] = a.z;
   }
+}
+
+[[gnu::noinline]] void sum_torques(ParticleStore& p, NeighbourList& nl, const ContactPairs& b,
+                                   bool uniform_radius, std::uint32_t first, std::uint32_t last,
+                                   CrossCursor* cursors, std::size_t cursor_count,
+                                   const BoxWalls& walls,
+                                   const LinearSpringDashpot::Coefficients& law, double dt) {
+  const double* ox = uniform_radius ? b.tx.data() : b.ux.data();
+  const double* oy = uniform_radius ? b.ty.data() : b.uy.data();
+  const double* oz = uniform_radius ? b.tz.data() : b.uz.data();
+  sum_part<false>(p.tx.data(), p.ty.data(), p.tz.data(), b.tx.data(), b.ty.data(), b.tz.data(), ox,
+                  oy, oz, b.i.data(), b.j.data(), b.count, first, last, nl.offsets.data(),
+                  nl.has_lower.data(), cursors, cursor_count, p, nl, walls, law, dt);
+}
+
+[[gnu::noinline]] void sum_forces(ParticleStore& p, NeighbourList& nl, const ContactPairs& b,
+                                  std::uint32_t first, std::uint32_t last, CrossCursor* cursors,
+                                  std::size_t cursor_count, const BoxWalls& walls,
+                                  const LinearSpringDashpot::Coefficients& law, double dt) {
+  sum_part<true>(p.fx.data(), p.fy.data(), p.fz.data(), b.fx.data(), b.fy.data(), b.fz.data(),
+                 nullptr, nullptr, nullptr, b.i.data(), b.j.data(), b.count, first, last,
+                 nl.offsets.data(), nl.has_lower.data(), cursors, cursor_count, p, nl, walls, law,
+                 dt);
 }
 
 // Cross pairs of a boundary are collected over windows of this many owners, one task each.
@@ -335,14 +379,15 @@ void contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
         while (s < s_end && nl.partner[s] < bound[r]) ++s;
         collect(p, nl, b, i, s, s_end, bound[r + 1]);
       }
-      evaluate(p, nl, b, law, dt, uniform_inv_mass);
+      evaluate(p, nl, b, law, dt, uniform_inv_mass, nl.uniform_radius);
     }
   });
 
+  if (scratch.own.size() < ranges) scratch.own.resize(ranges);
   parallel_for(tbb::blocked_range<std::uint32_t>(0, ranges, 1), [&](const auto& rr) {
-    ContactPairs b;
-    std::vector<CrossCursor> cursors;
+    std::vector<CrossCursor> cursors, torque_cursors;
     for (std::uint32_t r = rr.begin(); r != rr.end(); ++r) {
+      ContactPairs& b = scratch.own[r];
       const std::uint32_t a = bound[r], e = bound[r + 1];
       if (a == e) continue;
       for (std::uint32_t i = a; i < e; ++i) {
@@ -354,14 +399,18 @@ void contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
       // order (the buffers hold the pairs in that order).
       for (std::size_t t = task_begin[r]; t < task_begin[r + 1]; ++t) {
         const ContactPairs& x = scratch.cross[t];
+        const bool same = nl.uniform_radius;  // the partner's torque is the owner's
+        const double* ux = same ? x.tx.data() : x.ux.data();
+        const double* uy = same ? x.ty.data() : x.uy.data();
+        const double* uz = same ? x.tz.data() : x.uz.data();
         for (std::size_t q = 0; q < x.count; ++q) {
           const std::uint32_t j = x.j[q];
           p.fx[j] -= x.fx[q];
           p.fy[j] -= x.fy[q];
           p.fz[j] -= x.fz[q];
-          p.tx[j] += x.ux[q];
-          p.ty[j] += x.uy[q];
-          p.tz[j] += x.uz[q];
+          p.tx[j] += ux[q];
+          p.ty[j] += uy[q];
+          p.tz[j] += uz[q];
         }
       }
       cursors.clear();
@@ -375,7 +424,12 @@ void contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
       }
       for (std::uint32_t first = a; first < e;) {
         const std::uint32_t last = find_touching(p, nl, b, first, e, e);
-        evaluate(p, nl, b, law, dt, uniform_inv_mass);
+        evaluate(p, nl, b, law, dt, uniform_inv_mass, nl.uniform_radius);
+        // The torque pass reads the cross pairs with copies of the cursors; the force pass,
+        // second, advances them.
+        torque_cursors.assign(cursors.begin(), cursors.end());
+        sum_torques(p, nl, b, nl.uniform_radius, first, last, torque_cursors.data(),
+                    torque_cursors.size(), walls, law, dt);
         sum_forces(p, nl, b, first, last, cursors.data(), cursors.size(), walls, law, dt);
         first = last;
       }

@@ -14,7 +14,7 @@ struct ContactPairs {
   std::vector<std::uint32_t> i, j, slot;
   std::vector<double> fx, fy, fz;  // force on i [N]; j gets the opposite
   std::vector<double> tx, ty, tz;  // torque on i [N m]
-  std::vector<double> ux, uy, uz;  // torque on j [N m]
+  std::vector<double> ux, uy, uz;  // torque on j [N m] (not filled for equal radii: = t)
   std::size_t count = 0;
   void ensure(std::size_t n);
   std::size_t bytes() const;
@@ -24,6 +24,7 @@ struct ContactPairs {
 /// parallel ranges, evaluated before the ranges run).
 struct ContactScratch {
   std::vector<ContactPairs> cross;
+  std::vector<ContactPairs> own;  // per range: the pairs of its current block
   std::size_t bytes() const;
 };
 

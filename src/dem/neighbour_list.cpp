@@ -3,6 +3,8 @@
 #include <tbb/blocked_range.h>
 
 #include <algorithm>
+#include <limits>
+#include <utility>
 
 #include "src/util/parallel.hpp"
 
@@ -122,6 +124,20 @@ void build_neighbour_list(const ParticleStore& p, const CellList& cells, const B
       },
       [](std::uint32_t a, std::uint32_t b) { return std::max(a, b); });
   (void)old_of_new;  // the carry-over walks the old list and needs only new_of_old
+  const auto [r_min, r_max] = parallel_reduce(
+      tbb::blocked_range<std::uint32_t>(0, n, 1 << 14),
+      std::pair<float, float>{std::numeric_limits<float>::max(), 0.0f},
+      [&](const auto& r, std::pair<float, float> m) {
+        for (std::uint32_t i = r.begin(); i != r.end(); ++i) {
+          m.first = std::min(m.first, p.radius[i]);
+          m.second = std::max(m.second, p.radius[i]);
+        }
+        return m;
+      },
+      [](auto a, auto b) {
+        return std::pair<float, float>{std::min(a.first, b.first), std::max(a.second, b.second)};
+      });
+  out.uniform_radius = n > 0 && r_min == r_max;
   if (n_old == 0 || new_of_old.empty()) return;
   // Each old pair with history moves to the list of its new lower index, negated if the order
   // of the two flipped. Pairs are unique, so every new slot is written at most once.
