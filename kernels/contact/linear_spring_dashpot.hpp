@@ -95,9 +95,13 @@ struct LinearSpringDashpot {
     const T f_t_len2 = dot(f_t, f_t);
     const T f_t_max = T(c.mu) * simd::select(f_n < zero, -f_n, f_n);
     const auto slips = f_t_len2 > f_t_max * f_t_max;
-    const T scale =
-        simd::select(slips, f_t_max / simd::sqrt(simd::select(slips, f_t_len2, T(1.0))), T(1.0));
-    f_t = scale * f_t;
+    // The square root and division only when some lane slips (the same bits either way: a
+    // lane that sticks scales by exactly 1).
+    if (simd::any(slips)) {
+      const T scale = simd::select(
+          slips, f_t_max / simd::sqrt(simd::select(slips, f_t_len2, T(1.0))), T(1.0));
+      f_t = scale * f_t;
+    }
     const T inv_k_t = T(c.k_t > 0.0 ? 1.0 / c.k_t : 0.0);  // k_t = 0: no spring, nothing to store
     const Vec3<T> xi_slip = -(inv_k_t * (f_t + eta_t * v_t));
     xi.x = simd::select(in_contact, simd::select(slips, xi_slip.x, xi_t.x), zero);

@@ -6,6 +6,7 @@
 #include <immintrin.h>
 
 #include <cstdint>
+#include <cstring>
 #include <type_traits>
 
 #include "kernels/simd/ops.hpp"
@@ -72,6 +73,15 @@ template <class T, class U>
 T gather(const U* p, const std::uint32_t* idx) {
   if constexpr (std::is_same_v<T, double>) {
     return static_cast<double>(p[idx[0]]);
+#if defined(__AVX__)
+  } else if constexpr (std::is_same_v<U, float> && T::size == 4) {
+    // Four floats into one register, widened at once (the same values as four conversions).
+    __m128 f = _mm_load_ss(p + idx[0]);
+    f = _mm_insert_ps(f, _mm_load_ss(p + idx[1]), 0x10);
+    f = _mm_insert_ps(f, _mm_load_ss(p + idx[2]), 0x20);
+    f = _mm_insert_ps(f, _mm_load_ss(p + idx[3]), 0x30);
+    return T(_mm256_cvtps_pd(f));
+#endif
   } else {
     return detail::from_lanes<T>([&](std::size_t k) { return static_cast<double>(p[idx[k]]); });
   }
@@ -104,6 +114,16 @@ template <class T>
 void scatter_narrowed(float* p, const std::uint32_t* idx, const T& v) {
   if constexpr (std::is_same_v<T, double>) {
     p[idx[0]] = static_cast<float>(v);
+#if defined(__AVX__)
+  } else if constexpr (T::size == 4) {
+    // Narrowed at once (round to nearest, as each scalar conversion), then stored lane by lane.
+    const __m128 f = _mm256_cvtpd_ps(v);
+    _mm_store_ss(p + idx[0], f);
+    const int bits[3] = {_mm_extract_ps(f, 1), _mm_extract_ps(f, 2), _mm_extract_ps(f, 3)};
+    std::memcpy(p + idx[1], &bits[0], sizeof(float));
+    std::memcpy(p + idx[2], &bits[1], sizeof(float));
+    std::memcpy(p + idx[3], &bits[2], sizeof(float));
+#endif
   } else {
     alignas(64) double tmp[T::size];
     v.store_aligned(tmp);

@@ -18,6 +18,15 @@ xsimd::batch<double, A> select(const xsimd::batch_bool<double, A>& mask,
   return xsimd::select(mask, a, b);
 }
 
+/// Whether any lane of a mask is set.
+inline bool any(bool mask) {
+  return mask;
+}
+template <class A>
+bool any(const xsimd::batch_bool<double, A>& mask) {
+  return xsimd::any(mask);
+}
+
 inline double sqrt(double a) {
   return std::sqrt(a);
 }

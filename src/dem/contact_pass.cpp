@@ -27,15 +27,17 @@
 
 namespace pollen {
 
-void ContactPairs::ensure(std::size_t n) {
-  if (i.size() >= n) return;
-  n = std::max(n, 2 * i.size());
-  for (auto* v : {&i, &j, &slot}) v->resize(n);
-  for (auto* v : {&fx, &fy, &fz, &tx, &ty, &tz, &ux, &uy, &uz}) v->resize(n);
+void ContactPairs::grow(std::size_t pairs, std::size_t ended_slots) {
+  if (i.size() < pairs) {
+    pairs = std::max(pairs, 2 * i.size());
+    for (auto* v : {&i, &j, &slot}) v->resize(pairs);
+    for (auto* v : {&fx, &fy, &fz, &tx, &ty, &tz, &ux, &uy, &uz}) v->resize(pairs);
+  }
+  if (ended.size() < ended_slots) ended.resize(std::max(ended_slots, 2 * ended.size()));
 }
 
 std::size_t ContactPairs::bytes() const {
-  return i.capacity() * (3 * 4 + 9 * 8);
+  return i.capacity() * (3 * 4 + 9 * 8) + ended.capacity() * 4;
 }
 
 std::size_t ContactScratch::bytes() const {
@@ -146,22 +148,43 @@ constexpr std::size_t kBatchTarget = 512;
 [[gnu::always_inline]] inline void collect(const ParticleStore& p, NeighbourList& nl,
                                            ContactPairs& b, std::uint32_t i, std::uint32_t s,
                                            std::uint32_t s_end, std::uint32_t j_hi) {
-  b.ensure(b.count + (s_end - s));
+  b.ensure(b.count + (s_end - s), b.ended_count + (s_end - s));
   const double xi = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i];
-  std::size_t count = b.count;
+  const double* __restrict px = p.x.data();
+  const double* __restrict py = p.y.data();
+  const double* __restrict pz = p.z.data();
+  const float* __restrict pr = p.radius.data();
+  const std::uint32_t* __restrict partner = nl.partner.data();
+  std::uint32_t* __restrict bi = b.i.data();
+  std::uint32_t* __restrict bj = b.j.data();
+  std::uint32_t* __restrict bs = b.slot.data();
+  std::uint32_t* __restrict ended = b.ended.data();
+  std::size_t count = b.count, ended_count = b.ended_count;
   for (; s < s_end; ++s) {
-    const std::uint32_t j = nl.partner[s];
+    const std::uint32_t j = partner[s];
     if (j >= j_hi) break;  // later ranges, then walls
-    const double dx = xi - p.x[j], dy = yi - p.y[j], dz = zi - p.z[j];
-    const double reach = ri + double(p.radius[j]);
+    const double dx = xi - px[j], dy = yi - py[j], dz = zi - pz[j];
+    const double reach = ri + double(pr[j]);
     const bool touching = dx * dx + dy * dy + dz * dz < reach * reach;
-    b.i[count] = i;  // written always, kept only if touching: no branch to mispredict
-    b.j[count] = j;
-    b.slot[count] = s;
+    // Written always, kept only where they apply: no branch to mispredict.
+    bi[count] = i;
+    bj[count] = j;
+    bs[count] = s;
     count += touching;
-    if (!touching) nl.xi_x[s] = nl.xi_y[s] = nl.xi_z[s] = 0.0f;
+    ended[ended_count] = s;  // not touching: the history is dropped (drop_ended)
+    ended_count += !touching;
   }
   b.count = count;
+  b.ended_count = ended_count;
+}
+
+// Drops the history of the slots collect() found apart.
+[[gnu::always_inline]] inline void drop_ended(NeighbourList& nl, ContactPairs& b) {
+  for (std::size_t e = 0; e < b.ended_count; ++e) {
+    const std::uint32_t s = b.ended[e];
+    nl.xi_x[s] = nl.xi_y[s] = nl.xi_z[s] = 0.0f;
+  }
+  b.ended_count = 0;
 }
 
 // Phase 1: collects the touching pairs of particles [first, ...) with partners below j_hi into
@@ -171,8 +194,10 @@ constexpr std::size_t kBatchTarget = 512;
                                               std::uint32_t end, std::uint32_t j_hi) {
   std::uint32_t i = first;
   b.count = 0;
+  b.ended_count = 0;
   for (; i < end && b.count < kBatchTarget; ++i)
     collect(p, nl, b, i, nl.offsets[i], nl.offsets[i + 1], j_hi);
+  drop_ended(nl, b);
   return i;
 }
 
@@ -373,12 +398,14 @@ void contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
       const std::uint32_t i_hi = std::min(bound[r], i_lo + kWindowChunk);
       ContactPairs& b = scratch.cross[t];
       b.count = 0;
+      b.ended_count = 0;
       for (std::uint32_t i = i_lo; i < i_hi; ++i) {
         std::uint32_t s = nl.offsets[i];
         const std::uint32_t s_end = nl.offsets[i + 1];
         while (s < s_end && nl.partner[s] < bound[r]) ++s;
         collect(p, nl, b, i, s, s_end, bound[r + 1]);
       }
+      drop_ended(nl, b);
       evaluate(p, nl, b, law, dt, uniform_inv_mass, nl.uniform_radius);
     }
   });

@@ -16,7 +16,12 @@ struct ContactPairs {
   std::vector<double> tx, ty, tz;  // torque on i [N m]
   std::vector<double> ux, uy, uz;  // torque on j [N m] (not filled for equal radii: = t)
   std::size_t count = 0;
-  void ensure(std::size_t n);
+  std::vector<std::uint32_t> ended;  // slots found apart (their history is dropped)
+  std::size_t ended_count = 0;
+  void ensure(std::size_t pairs, std::size_t ended_slots) {
+    if (i.size() < pairs || ended.size() < ended_slots) grow(pairs, ended_slots);
+  }
+  void grow(std::size_t pairs, std::size_t ended_slots);
   std::size_t bytes() const;
 };
 
