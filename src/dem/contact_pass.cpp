@@ -346,10 +346,22 @@ template <bool kForce>
 // Cross pairs of a boundary are collected over windows of this many owners, one task each.
 constexpr std::uint32_t kWindowChunk = 4096;
 
-int range_count() {
-  const auto limit = static_cast<int>(
+#ifndef POLLEN_RANGES_PER_THREAD
+#define POLLEN_RANGES_PER_THREAD 1
+#endif
+
+// Ranges for the sweep: one per thread (measured: 8 per thread, for the scheduler to balance,
+// cost 6 % more CPU time on the bed, N = 1e6, for the pairs across ranges and the owner windows
+// scanned per boundary), each at least 4 max_span long unless there are more threads than that
+// allows (each boundary buffers about one plane of cells' worth of pairs).
+std::size_t range_count(std::size_t n, std::uint32_t max_span) {
+  const auto limit = static_cast<std::size_t>(
       tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
-  return std::max(1, std::min(limit, tbb::this_task_arena::max_concurrency()));
+  const std::size_t threads = std::max<std::size_t>(
+      1, std::min<std::size_t>(limit, tbb::this_task_arena::max_concurrency()));
+  const std::size_t by_span = n / (4 * std::max<std::size_t>(1, max_span));
+  return std::max<std::size_t>(
+      1, std::min(n, std::max(threads, std::min(POLLEN_RANGES_PER_THREAD * threads, by_span))));
 }
 
 }  // namespace
@@ -360,7 +372,7 @@ void contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
   const auto n = static_cast<std::uint32_t>(p.size());
   if (n == 0) return;
   // Ranges of about equal work (particles + list slots); any cut gives the same results.
-  const auto ranges = static_cast<std::uint32_t>(std::min<std::size_t>(range_count(), n));
+  const auto ranges = static_cast<std::uint32_t>(range_count(n, nl.max_span));
   std::vector<std::uint32_t> bound(ranges + 1, n);
   bound[0] = 0;
   const double total = double(nl.offsets[n]) + double(n);
