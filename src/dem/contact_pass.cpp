@@ -189,16 +189,19 @@ constexpr std::size_t kBatchTarget = 512;
 
 // Phase 1: collects the touching pairs of particles [first, ...) with partners below j_hi into
 // b until about kBatchTarget are found. Returns the end of the block.
-[[gnu::noinline]] std::uint32_t find_touching(const ParticleStore& p, NeighbourList& nl,
-                                              ContactPairs& b, std::uint32_t first,
-                                              std::uint32_t end, std::uint32_t j_hi) {
-  std::uint32_t i = first;
+[[gnu::noinline]] std::size_t find_touching(const ParticleStore& p, NeighbourList& nl,
+                                            ContactPairs& b, const std::uint32_t* active,
+                                            std::size_t first, std::size_t end,
+                                            std::uint32_t j_hi) {
+  std::size_t k = first;
   b.count = 0;
   b.ended_count = 0;
-  for (; i < end && b.count < kBatchTarget; ++i)
+  for (; k < end && b.count < kBatchTarget; ++k) {
+    const std::uint32_t i = active[k];
     collect(p, nl, b, i, nl.offsets[i], nl.offsets[i + 1], j_hi);
+  }
   drop_ended(nl, b);
-  return i;
+  return k;
 }
 
 // Phase 2: the contact law on every collected pair, a vector of pairs at a time.
@@ -258,13 +261,15 @@ template <bool kForce>
     const double* __restrict own_x, const double* __restrict own_y, const double* __restrict own_z,
     const double* __restrict other_x, const double* __restrict other_y,
     const double* __restrict other_z, const std::uint32_t* __restrict bi,
-    const std::uint32_t* __restrict bj, std::size_t count, std::uint32_t first, std::uint32_t last,
-    const std::uint32_t* __restrict offsets, const std::uint8_t* __restrict has_lower,
-    CrossCursor* cursors, std::size_t cursor_count, ParticleStore& p, NeighbourList& nl,
-    const BoxWalls& walls, const LinearSpringDashpot::Coefficients& law, double dt) {
+    const std::uint32_t* __restrict bj, std::size_t count, const std::uint32_t* __restrict active,
+    std::size_t first, std::size_t last, const std::uint32_t* __restrict offsets,
+    const std::uint8_t* __restrict has_lower, CrossCursor* cursors, std::size_t cursor_count,
+    ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
+    const LinearSpringDashpot::Coefficients& law, double dt) {
   const auto n = static_cast<std::uint32_t>(p.size());
   std::size_t k = 0;
-  for (std::uint32_t i = first; i < last; ++i) {
+  for (std::size_t m = first; m < last; ++m) {
+    const std::uint32_t i = active[m];
     const std::uint32_t s_begin = offsets[i], s_end = offsets[i + 1];
     // No partner of its own: the sum is complete (contributions of lower partners) or the
     // zero that the list build wrote (lists do not change between builds).
@@ -321,24 +326,25 @@ template <bool kForce>
 }
 
 [[gnu::noinline]] void sum_torques(ParticleStore& p, NeighbourList& nl, const ContactPairs& b,
-                                   bool uniform_radius, std::uint32_t first, std::uint32_t last,
-                                   CrossCursor* cursors, std::size_t cursor_count,
-                                   const BoxWalls& walls,
+                                   bool uniform_radius, const std::uint32_t* active,
+                                   std::size_t first, std::size_t last, CrossCursor* cursors,
+                                   std::size_t cursor_count, const BoxWalls& walls,
                                    const LinearSpringDashpot::Coefficients& law, double dt) {
   const double* ox = uniform_radius ? b.tx.data() : b.ux.data();
   const double* oy = uniform_radius ? b.ty.data() : b.uy.data();
   const double* oz = uniform_radius ? b.tz.data() : b.uz.data();
   sum_part<false>(p.tx.data(), p.ty.data(), p.tz.data(), b.tx.data(), b.ty.data(), b.tz.data(), ox,
-                  oy, oz, b.i.data(), b.j.data(), b.count, first, last, nl.offsets.data(),
+                  oy, oz, b.i.data(), b.j.data(), b.count, active, first, last, nl.offsets.data(),
                   nl.has_lower.data(), cursors, cursor_count, p, nl, walls, law, dt);
 }
 
 [[gnu::noinline]] void sum_forces(ParticleStore& p, NeighbourList& nl, const ContactPairs& b,
-                                  std::uint32_t first, std::uint32_t last, CrossCursor* cursors,
-                                  std::size_t cursor_count, const BoxWalls& walls,
+                                  const std::uint32_t* active, std::size_t first, std::size_t last,
+                                  CrossCursor* cursors, std::size_t cursor_count,
+                                  const BoxWalls& walls,
                                   const LinearSpringDashpot::Coefficients& law, double dt) {
   sum_part<true>(p.fx.data(), p.fy.data(), p.fz.data(), b.fx.data(), b.fy.data(), b.fz.data(),
-                 nullptr, nullptr, nullptr, b.i.data(), b.j.data(), b.count, first, last,
+                 nullptr, nullptr, nullptr, b.i.data(), b.j.data(), b.count, active, first, last,
                  nl.offsets.data(), nl.has_lower.data(), cursors, cursor_count, p, nl, walls, law,
                  dt);
 }
@@ -429,8 +435,14 @@ void contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
       ContactPairs& b = scratch.own[r];
       const std::uint32_t a = bound[r], e = bound[r + 1];
       if (a == e) continue;
-      for (std::uint32_t i = a; i < e; ++i) {
-        if (!nl.has_lower[i]) continue;
+      const auto sub = [&](const std::vector<std::uint32_t>& v) {
+        return std::pair<std::size_t, std::size_t>{
+            std::lower_bound(v.begin(), v.end(), a) - v.begin(),
+            std::lower_bound(v.begin(), v.end(), e) - v.begin()};
+      };
+      const auto [z_begin, z_end] = sub(nl.receivers);
+      for (std::size_t z = z_begin; z < z_end; ++z) {
+        const std::uint32_t i = nl.receivers[z];
         p.fx[i] = p.fy[i] = p.fz[i] = 0.0;
         p.tx[i] = p.ty[i] = p.tz[i] = 0.0;
       }
@@ -461,15 +473,17 @@ void contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
         c.skip_below(a);
         cursors.push_back(c);
       }
-      for (std::uint32_t first = a; first < e;) {
-        const std::uint32_t last = find_touching(p, nl, b, first, e, e);
+      const auto [k_begin, k_end] = sub(nl.active);
+      const std::uint32_t* act = nl.active.data();
+      for (std::size_t first = k_begin; first < k_end;) {
+        const std::size_t last = find_touching(p, nl, b, act, first, k_end, e);
         evaluate(p, nl, b, law, dt, uniform_inv_mass, nl.uniform_radius);
         // The torque pass reads the cross pairs with copies of the cursors; the force pass,
         // second, advances them.
         torque_cursors.assign(cursors.begin(), cursors.end());
-        sum_torques(p, nl, b, nl.uniform_radius, first, last, torque_cursors.data(),
+        sum_torques(p, nl, b, nl.uniform_radius, act, first, last, torque_cursors.data(),
                     torque_cursors.size(), walls, law, dt);
-        sum_forces(p, nl, b, first, last, cursors.data(), cursors.size(), walls, law, dt);
+        sum_forces(p, nl, b, act, first, last, cursors.data(), cursors.size(), walls, law, dt);
         first = last;
       }
     }

@@ -12,7 +12,8 @@ namespace pollen {
 
 std::size_t NeighbourList::bytes() const {
   return offsets.capacity() * 4 + partner.capacity() * 4 +
-         (xi_x.capacity() + xi_y.capacity() + xi_z.capacity()) * 4 + has_lower.capacity();
+         (xi_x.capacity() + xi_y.capacity() + xi_z.capacity()) * 4 + has_lower.capacity() +
+         (active.capacity() + receivers.capacity()) * 4;
 }
 
 std::size_t NeighbourList::find(std::uint32_t i, std::uint32_t j, double& sign) const {
@@ -92,7 +93,23 @@ void build_neighbour_list(const ParticleStore& p, const CellList& cells, const B
       }
     }
   });
-  for (std::size_t i = 0; i < n; ++i) out.offsets[i + 1] += out.offsets[i];
+  // Exact sizes (memory per particle is a budget): counted first.
+  std::size_t n_active = 0, n_receivers = 0;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    n_active += out.offsets[i + 1] > 0;
+    n_receivers += out.has_lower[i];
+  }
+  out.active.clear();
+  out.receivers.clear();
+  if (out.active.capacity() > 2 * n_active) out.active.shrink_to_fit();
+  if (out.receivers.capacity() > 2 * n_receivers) out.receivers.shrink_to_fit();
+  out.active.reserve(n_active);
+  out.receivers.reserve(n_receivers);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (out.offsets[i + 1] > 0) out.active.push_back(i);  // still the count here
+    if (out.has_lower[i]) out.receivers.push_back(i);
+    out.offsets[i + 1] += out.offsets[i];
+  }
   const std::size_t slots = out.offsets[n];
   out.partner.resize(slots);
   out.xi_x.resize(slots);

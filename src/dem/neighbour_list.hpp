@@ -26,10 +26,12 @@ namespace pollen {
 struct NeighbourList {
   std::vector<std::uint32_t> offsets;  // size n + 1
   std::vector<std::uint32_t> partner;
-  std::vector<float> xi_x, xi_y, xi_z;  // tangential spring stretch [m]
-  std::vector<std::uint8_t> has_lower;  // 1: the particle is a partner in some lower list
-  std::uint32_t max_span = 0;           // largest j - i over the particle pairs
-  bool uniform_radius = false;          // every particle has the same radius
+  std::vector<float> xi_x, xi_y, xi_z;   // tangential spring stretch [m]
+  std::vector<std::uint8_t> has_lower;   // 1: the particle is a partner in some lower list
+  std::vector<std::uint32_t> active;     // particles with a list of their own, ascending
+  std::vector<std::uint32_t> receivers;  // particles with has_lower, ascending
+  std::uint32_t max_span = 0;            // largest j - i over the particle pairs
+  bool uniform_radius = false;           // every particle has the same radius
 
   /// Slot of the pair (i, j) (either order; j may be a wall n + w), or slots() if none;
   /// `sign` is +1 if the stored stretch is seen from i, -1 if from j.
