@@ -3,6 +3,7 @@
 #include <tbb/blocked_range.h>
 
 #include <algorithm>
+#include <atomic>
 #include <limits>
 #include <utility>
 
@@ -38,28 +39,24 @@ namespace {
 constexpr std::size_t kCellsPerChunk = 512;
 
 // Appends to `partners` the neighbours j > i of particle i found in the given rows, then its
-// walls; returns whether some neighbour j < i exists.
-bool find_partners(const ParticleStore& p, std::uint32_t i, const CellList::RowCursor::Range* rows,
+// walls.
+void find_partners(const ParticleStore& p, std::uint32_t i, const CellList::RowCursor::Range* rows,
                    unsigned row_count, const BoxWalls& walls, double skin,
                    std::vector<std::uint32_t>& partners, std::uint32_t n) {
   const double xi = p.x[i], yi = p.y[i], zi = p.z[i];
   const double r_i = p.radius[i], reach_i = r_i + skin;
-  bool lower = false;
   for (unsigned r = 0; r < row_count; ++r) {
     for (std::uint32_t j = rows[r].begin; j < rows[r].end; ++j) {
       const double dx = xi - p.x[j], dy = yi - p.y[j], dz = zi - p.z[j];
-      // The same bits from either side, so that has_lower agrees with the partner's list.
+      // (r_i + r_j) + skin: the same bits whichever particle is the owner.
       const double reach = (r_i + double(p.radius[j])) + skin;
-      const bool near = dx * dx + dy * dy + dz * dz < reach * reach;
-      if (near && j > i) partners.push_back(j);
-      lower |= near && j < i;
+      if (dx * dx + dy * dy + dz * dz < reach * reach && j > i) partners.push_back(j);
     }
   }
   const double pos[3] = {xi, yi, zi};
   for (unsigned w = 0; w < BoxWalls::kCount; ++w) {
     if (walls.gap(w, pos[BoxWalls::axis(w)]) < reach_i) partners.push_back(n + w);
   }
-  return lower;
 }
 }  // namespace
 
@@ -84,30 +81,23 @@ void build_neighbour_list(const ParticleStore& p, const CellList& cells, const B
       const std::size_t c_end = std::min(n_cells, (ch + 1) * kCellsPerChunk);
       CellList::RowCursor cursor(cells, ch * kCellsPerChunk);
       for (std::size_t c = ch * kCellsPerChunk; c < c_end; ++c) {
-        const unsigned row_count = cursor.rows(c, rows);
+        const unsigned row_count = cursor.rows(c, rows, /*upper_only=*/true);
         for (std::uint32_t i = cells.cell_begin(c); i < cells.cell_end(c); ++i) {
           const std::size_t before = partners.size();
-          out.has_lower[i] = find_partners(p, i, rows.data(), row_count, walls, skin, partners, n);
+          find_partners(p, i, rows.data(), row_count, walls, skin, partners, n);
           out.offsets[i + 1] = static_cast<std::uint32_t>(partners.size() - before);
         }
       }
     }
   });
   // Exact sizes (memory per particle is a budget): counted first.
-  std::size_t n_active = 0, n_receivers = 0;
-  for (std::uint32_t i = 0; i < n; ++i) {
-    n_active += out.offsets[i + 1] > 0;
-    n_receivers += out.has_lower[i];
-  }
+  std::size_t n_active = 0;
+  for (std::uint32_t i = 0; i < n; ++i) n_active += out.offsets[i + 1] > 0;
   out.active.clear();
-  out.receivers.clear();
   if (out.active.capacity() > 2 * n_active) out.active.shrink_to_fit();
-  if (out.receivers.capacity() > 2 * n_receivers) out.receivers.shrink_to_fit();
   out.active.reserve(n_active);
-  out.receivers.reserve(n_receivers);
   for (std::uint32_t i = 0; i < n; ++i) {
     if (out.offsets[i + 1] > 0) out.active.push_back(i);  // still the count here
-    if (out.has_lower[i]) out.receivers.push_back(i);
     out.offsets[i + 1] += out.offsets[i];
   }
   const std::size_t slots = out.offsets[n];
@@ -126,6 +116,23 @@ void build_neighbour_list(const ParticleStore& p, const CellList& cells, const B
       std::copy(partners.begin(), partners.end(), out.partner.begin() + out.offsets[first]);
     }
   });
+  // Receivers: every partner of some lower list. Several lists may flag the same particle;
+  // relaxed atomic stores of the same value 1, so the result does not depend on the order.
+  std::fill(out.has_lower.begin(), out.has_lower.end(), std::uint8_t{0});
+  parallel_for(tbb::blocked_range<std::uint32_t>(0, n, 4096), [&](const auto& r) {
+    for (std::uint32_t i = r.begin(); i != r.end(); ++i)
+      for (std::uint32_t s = out.offsets[i]; s < out.offsets[i + 1] && out.partner[s] < n; ++s)
+        std::atomic_ref<std::uint8_t>(out.has_lower[out.partner[s]])
+            .store(1, std::memory_order_relaxed);
+  });
+  out.receivers.clear();
+  std::size_t n_receivers = 0;
+  for (std::uint32_t i = 0; i < n; ++i) n_receivers += out.has_lower[i];
+  if (out.receivers.capacity() > 2 * n_receivers) out.receivers.shrink_to_fit();
+  out.receivers.reserve(n_receivers);
+  for (std::uint32_t i = 0; i < n; ++i)
+    if (out.has_lower[i]) out.receivers.push_back(i);
+
   out.max_span = parallel_reduce(
       tbb::blocked_range<std::uint32_t>(0, n, 4096), std::uint32_t{0},
       [&](const auto& r, std::uint32_t span) {

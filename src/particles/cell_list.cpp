@@ -118,7 +118,7 @@ CellList::RowCursor::RowCursor(const CellList& cells, std::size_t first_cell) : 
   }
 }
 
-unsigned CellList::RowCursor::rows(std::size_t c, std::array<Range, 9>& out) {
+unsigned CellList::RowCursor::rows(std::size_t c, std::array<Range, 9>& out, bool upper_only) {
   const auto& g = m_cells.m_grid;
   const std::uint64_t* keys = m_cells.m_cell_key.data();
   const std::uint64_t k = keys[c];
@@ -131,7 +131,8 @@ unsigned CellList::RowCursor::rows(std::size_t c, std::array<Range, 9>& out) {
   const std::uint64_t row_cells = (ix > 0 ? 2 : 1) + (ix + 1 < g.dims[0] ? 1 : 0);
   const auto ny = static_cast<std::int64_t>(g.dims[1]), nz = static_cast<std::int64_t>(g.dims[2]);
   unsigned count = 0;
-  for (unsigned r = 0; r < 9; ++r) {
+  // Rows 0-3 (dz = -1, or dz = 0 and dy = -1) hold only smaller keys.
+  for (unsigned r = upper_only ? 4 : 0; r < 9; ++r) {
     const std::int64_t s = row_start(g, k, ix, r);
     const std::uint64_t start = s > 0 ? static_cast<std::uint64_t>(s) : 0;
     // Between neighbouring cells a cursor mostly moves by 0 or 1: two branch-free steps, then a

@@ -76,8 +76,10 @@ class CellList {
       std::uint32_t begin, end;
     };
     RowCursor(const CellList& cells, std::size_t first_cell);
-    /// Fills up to 9 non-empty ranges for cell c; returns their count.
-    unsigned rows(std::size_t c, std::array<Range, 9>& out);
+    /// Fills up to 9 non-empty ranges for cell c; returns their count. With `upper_only`, only
+    /// the rows that can hold particles after those of cell c (the cell's own row and the rows
+    /// of larger keys: 5 of 9), which is all a half neighbour list needs.
+    unsigned rows(std::size_t c, std::array<Range, 9>& out, bool upper_only = false);
 
    private:
     const CellList& m_cells;
