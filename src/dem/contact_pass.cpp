@@ -209,13 +209,16 @@ template <bool kUniformMass, bool kPartnerTorque>
 [[gnu::noinline]] void evaluate_pairs(const ParticleStore& p, NeighbourList& nl, ContactPairs& b,
                                       const LinearSpringDashpot::Coefficients& law, double dt,
                                       double uniform_inv_mass) {
+  // A local copy: stores through the pair buffers cannot alias it, so its derived constants
+  // (1 / k_t, ...) are computed once, not per vector.
+  const LinearSpringDashpot::Coefficients c = law;
   std::size_t k = 0;
   const std::size_t count = b.count;
   for (; k + simd::kWidth <= count; k += simd::kWidth)
-    pair_contacts<simd::Batch, kUniformMass, kPartnerTorque>(p, nl, b, k, law, dt,
+    pair_contacts<simd::Batch, kUniformMass, kPartnerTorque>(p, nl, b, k, c, dt,
                                                              uniform_inv_mass);
   for (; k < count; ++k)
-    pair_contacts<double, kUniformMass, kPartnerTorque>(p, nl, b, k, law, dt, uniform_inv_mass);
+    pair_contacts<double, kUniformMass, kPartnerTorque>(p, nl, b, k, c, dt, uniform_inv_mass);
 }
 
 void evaluate(const ParticleStore& p, NeighbourList& nl, ContactPairs& b,
