@@ -49,9 +49,9 @@ std::size_t ContactScratch::bytes() const {
 
 namespace {
 
-struct Own {  // particle i's state, broadcast to every lane
+struct Own {  // particle i's state
   Vec3<double> x, v, w;
-  double r, inv_m;
+  double r, sqrt_m;  // sqrt(m) = sqrt(1 / inv_m)
 };
 
 // Evaluates pairs k .. k + width(T) of the batch and stores their force and torques.
@@ -132,8 +132,8 @@ LinearSpringDashpot::Result<double> wall_contact(NeighbourList& nl, std::uint32_
   const double delta = own.r - walls.gap(wall, pos[axis]);
   const Vec3<double> v_rel = own.v - cross(own.r * own.w, n);
   Vec3<double> xi{nl.xi_x[s], nl.xi_y[s], nl.xi_z[s]};
-  const auto res = LinearSpringDashpot::evaluate(law, delta > 0.0, n, delta,
-                                                 std::sqrt(1.0 / own.inv_m), own.r, v_rel, xi, dt);
+  const auto res =
+      LinearSpringDashpot::evaluate(law, delta > 0.0, n, delta, own.sqrt_m, own.r, v_rel, xi, dt);
   nl.xi_x[s] = static_cast<float>(xi.x);
   nl.xi_y[s] = static_cast<float>(xi.y);
   nl.xi_z[s] = static_cast<float>(xi.z);
@@ -187,6 +187,12 @@ constexpr std::size_t kBatchTarget = 512;
   b.ended_count = 0;
 }
 
+#ifndef POLLEN_PREFETCH_FAR
+#define POLLEN_PREFETCH_FAR 1
+#endif
+constexpr bool kPrefetchFar = POLLEN_PREFETCH_FAR;
+constexpr std::uint32_t kFarAhead = 64;  // particles
+
 // Phase 1: collects the touching pairs of particles [first, ...) with partners below j_hi into
 // b until about kBatchTarget are found. Returns the end of the block.
 [[gnu::noinline]] std::size_t find_touching(const ParticleStore& p, NeighbourList& nl,
@@ -196,9 +202,26 @@ constexpr std::size_t kBatchTarget = 512;
   std::size_t k = first;
   b.count = 0;
   b.ended_count = 0;
+  std::uint32_t prefetched = 0;
   for (; k < end && b.count < kBatchTarget; ++k) {
     const std::uint32_t i = active[k];
-    collect(p, nl, b, i, nl.offsets[i], nl.offsets[i + 1], j_hi);
+    const std::uint32_t s_begin = nl.offsets[i], s_end = nl.offsets[i + 1];
+    if (kPrefetchFar && s_end > s_begin && nl.partner[s_begin] < j_hi) {
+      // The farthest partners (the next plane of cells) advance with i as a second stream
+      // per column, which the hardware prefetcher does not follow: one line per column ahead.
+      std::uint32_t s = s_end;
+      while (nl.partner[s - 1] >= j_hi) --s;
+      const std::uint32_t line = (nl.partner[s - 1] + kFarAhead) / 8;
+      if (line != prefetched && std::size_t(line) * 8 < p.size()) {
+        prefetched = line;
+        const std::size_t q = std::size_t(line) * 8;
+        for (const double* c : {p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(),
+                                p.vz.data(), p.wx.data(), p.wy.data(), p.wz.data(), p.fx.data(),
+                                p.fy.data(), p.fz.data(), p.tx.data(), p.ty.data(), p.tz.data()})
+          __builtin_prefetch(c + q);
+      }
+    }
+    collect(p, nl, b, i, s_begin, s_end, j_hi);
   }
   drop_ended(nl, b);
   return k;
@@ -215,8 +238,7 @@ template <bool kUniformMass, bool kPartnerTorque>
   std::size_t k = 0;
   const std::size_t count = b.count;
   for (; k + simd::kWidth <= count; k += simd::kWidth)
-    pair_contacts<simd::Batch, kUniformMass, kPartnerTorque>(p, nl, b, k, c, dt,
-                                                             uniform_inv_mass);
+    pair_contacts<simd::Batch, kUniformMass, kPartnerTorque>(p, nl, b, k, c, dt, uniform_inv_mass);
   for (; k < count; ++k)
     pair_contacts<double, kUniformMass, kPartnerTorque>(p, nl, b, k, c, dt, uniform_inv_mass);
 }
@@ -268,7 +290,7 @@ template <bool kForce>
     std::size_t first, std::size_t last, const std::uint32_t* __restrict offsets,
     const std::uint8_t* __restrict has_lower, CrossCursor* cursors, std::size_t cursor_count,
     ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
-    const LinearSpringDashpot::Coefficients& law, double dt) {
+    const LinearSpringDashpot::Coefficients& law, double dt, double uniform_sqrt_m = 0.0) {
   const auto n = static_cast<std::uint32_t>(p.size());
   std::size_t k = 0;
   for (std::size_t m = first; m < last; ++m) {
@@ -306,11 +328,12 @@ template <bool kForce>
       if (nl.partner[s_end - 1] >= n) {
         std::uint32_t s = s_end;
         while (s > s_begin && nl.partner[s - 1] >= n) --s;
-        const Own own{{p.x[i], p.y[i], p.z[i]},
-                      {p.vx[i], p.vy[i], p.vz[i]},
-                      {p.wx[i], p.wy[i], p.wz[i]},
-                      double(p.radius[i]),
-                      double(p.inv_mass[i])};
+        const Own own{
+            {p.x[i], p.y[i], p.z[i]},
+            {p.vx[i], p.vy[i], p.vz[i]},
+            {p.wx[i], p.wy[i], p.wz[i]},
+            double(p.radius[i]),
+            uniform_sqrt_m > 0.0 ? uniform_sqrt_m : std::sqrt(1.0 / double(p.inv_mass[i]))};
         Vec3<double> t{p.tx[i], p.ty[i], p.tz[i]};
         for (; s < s_end; ++s) {
           const auto r = wall_contact(nl, s, nl.partner[s] - n, walls, own, law, dt);
@@ -345,11 +368,12 @@ template <bool kForce>
                                   const std::uint32_t* active, std::size_t first, std::size_t last,
                                   CrossCursor* cursors, std::size_t cursor_count,
                                   const BoxWalls& walls,
-                                  const LinearSpringDashpot::Coefficients& law, double dt) {
+                                  const LinearSpringDashpot::Coefficients& law, double dt,
+                                  double uniform_sqrt_m = 0.0) {
   sum_part<true>(p.fx.data(), p.fy.data(), p.fz.data(), b.fx.data(), b.fy.data(), b.fz.data(),
                  nullptr, nullptr, nullptr, b.i.data(), b.j.data(), b.count, active, first, last,
                  nl.offsets.data(), nl.has_lower.data(), cursors, cursor_count, p, nl, walls, law,
-                 dt);
+                 dt, uniform_sqrt_m);
 }
 
 // Cross pairs of a boundary are collected over windows of this many owners, one task each.
@@ -380,6 +404,8 @@ void contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
                   ContactScratch& scratch) {
   const auto n = static_cast<std::uint32_t>(p.size());
   if (n == 0) return;
+  // Equal masses: the walls' sqrt(m), the same bits as per particle.
+  const double uniform_sqrt_m = uniform_inv_mass > 0.0 ? std::sqrt(1.0 / uniform_inv_mass) : 0.0;
   // Ranges of about equal work (particles + list slots); any cut gives the same results.
   const auto ranges = static_cast<std::uint32_t>(range_count(n, nl.max_span));
   std::vector<std::uint32_t> bound(ranges + 1, n);
@@ -486,7 +512,8 @@ void contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
         torque_cursors.assign(cursors.begin(), cursors.end());
         sum_torques(p, nl, b, nl.uniform_radius, act, first, last, torque_cursors.data(),
                     torque_cursors.size(), walls, law, dt);
-        sum_forces(p, nl, b, act, first, last, cursors.data(), cursors.size(), walls, law, dt);
+        sum_forces(p, nl, b, act, first, last, cursors.data(), cursors.size(), walls, law, dt,
+                   uniform_sqrt_m);
         first = last;
       }
     }
