@@ -407,7 +407,8 @@ void contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
   // Equal masses: the walls' sqrt(m), the same bits as per particle.
   const double uniform_sqrt_m = uniform_inv_mass > 0.0 ? std::sqrt(1.0 / uniform_inv_mass) : 0.0;
   // Ranges of about equal work (particles + list slots); any cut gives the same results.
-  const auto ranges = static_cast<std::uint32_t>(range_count(n, nl.max_span));
+  const auto ranges = static_cast<std::uint32_t>(
+      scratch.ranges > 0 ? std::min<std::size_t>(scratch.ranges, n) : range_count(n, nl.max_span));
   std::vector<std::uint32_t> bound(ranges + 1, n);
   bound[0] = 0;
   const double total = double(nl.offsets[n]) + double(n);

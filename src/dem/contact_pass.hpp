@@ -28,6 +28,7 @@ struct ContactPairs {
 /// Buffers the contact pass keeps between calls (pairs that cross the boundary of two of the
 /// parallel ranges, evaluated before the ranges run).
 struct ContactScratch {
+  std::size_t ranges = 0;  // parallel ranges; 0: one per thread (tests set others)
   std::vector<ContactPairs> cross;
   std::vector<ContactPairs> own;  // per range: the pairs of its current block
   std::size_t bytes() const;

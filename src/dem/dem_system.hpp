@@ -51,6 +51,9 @@ class DemSystem {
   const LinearSpringDashpot::Coefficients& law() const { return m_law; }
   ParticleStore& particles() { return m_p; }
   const ParticleStore& particles() const { return m_p; }
+  /// Number of contiguous ranges the contact pass cuts the particles into (0: one per
+  /// thread). The results do not depend on it; tests check that.
+  void set_contact_ranges(std::size_t ranges) { m_contact_scratch.ranges = ranges; }
   const NeighbourList& neighbours() const { return m_list; }
   NeighbourList& neighbours() { return m_list; }
   std::uint64_t steps() const { return m_steps; }

@@ -71,5 +71,25 @@ TEST(ThreadDeterminism, BedWorkloadIsBitwiseEqualFor1And2Threads) {
   expect_identical(run(1), run(2));
 }
 
+// The contact pass cuts the particles into contiguous ranges (one per thread by default) and
+// buffers the pairs across them; any cut must give the same bits. Many ranges here, so that
+// pairs cross several boundaries and ranges are shorter than the partner span.
+TEST(ThreadDeterminism, ContactRangesDoNotChangeTheResult) {
+  auto run = [](WorkloadKind kind, std::size_t n, int steps, std::size_t ranges) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+    Workload w = make_workload(kind, n);
+    DemSystem dem(w.config, std::move(w.particles));
+    dem.set_contact_ranges(ranges);
+    for (int s = 0; s < steps / kStepDivisor; ++s) dem.step();
+    return dem.particles();
+  };
+  const ParticleStore bed = run(WorkloadKind::kBed, 20000, 100, 1);
+  expect_identical(bed, run(WorkloadKind::kBed, 20000, 100, 5));
+  expect_identical(bed, run(WorkloadKind::kBed, 20000, 100, 37));
+  // Dilute and fast: re-sorts move the history between lists.
+  const ParticleStore gas = run(WorkloadKind::kSuspension, 20000, 400, 1);
+  expect_identical(gas, run(WorkloadKind::kSuspension, 20000, 400, 7));
+}
+
 }  // namespace
 }  // namespace pollen::test
