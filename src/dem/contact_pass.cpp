@@ -1,39 +1,68 @@
+// The contact pass over a half neighbour list (each particle pair once, in the list of its lower
+// index i), with Newton's third law and a fixed summation order.
+//
+// Order: every particle's force (and torque) is a running sum that starts at zero and adds its
+// pair contributions in ascending partner order, then its walls: first the pairs with lower
+// partners (as the contact force of the partner's evaluation, negated), then its own pairs. A
+// sweep over i in ascending order that adds F to i and -F to j produces exactly that order, and
+// the same bits as evaluating every pair from both sides (the law is antisymmetric bit for bit:
+// swapping i and j negates dx, n, v_rel and xi exactly and leaves F_t x n unchanged).
+//
+// Parallelism: the particles are cut into a few contiguous ranges, one task each, swept in
+// order. A pair whose partner lies in a later range ("cross pair") is evaluated beforehand,
+// in parallel, and buffered: the later range adds its contributions first (its lower partners
+// precede the range), the owner adds them after its in-range pairs (partners ascend). The sums
+// are the same for any cut, so the results do not depend on the number of ranges or threads.
 #include "src/dem/contact_pass.hpp"
 
 #include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
+#include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "kernels/simd/lanes.hpp"
 #include "src/util/parallel.hpp"
 
 namespace pollen {
+
+void ContactPairs::grow(std::size_t pairs, std::size_t ended_slots) {
+  if (i.size() < pairs) {
+    pairs = std::max(pairs, 2 * i.size());
+    for (auto* v : {&i, &j, &slot}) v->resize(pairs);
+    for (auto* v : {&fx, &fy, &fz, &tx, &ty, &tz, &ux, &uy, &uz}) v->resize(pairs);
+  }
+  if (ended.size() < ended_slots) ended.resize(std::max(ended_slots, 2 * ended.size()));
+}
+
+std::size_t ContactPairs::bytes() const {
+  return i.capacity() * (3 * 4 + 9 * 8) + ended.capacity() * 4;
+}
+
+std::size_t ContactScratch::bytes() const {
+  std::size_t b = 0;
+  for (const auto& c : cross) b += c.bytes();
+  for (const auto& c : own) b += c.bytes();
+  return b;
+}
+
 namespace {
 
-struct Own {  // particle i's state, broadcast to every lane
+struct Own {  // particle i's state
   Vec3<double> x, v, w;
-  double r, inv_m;
+  double r, sqrt_m;  // sqrt(m) = sqrt(1 / inv_m)
 };
 
-// Touching pairs gathered from a block of particles, evaluated a vector of pairs at a time.
-// Lanes are independent and the vector body rounds exactly as the scalar tail (only + - * /
-// sqrt and selects), so which lane or tail a pair lands in does not change its result.
-struct PairBatch {
-  std::vector<std::uint32_t> i, j, slot;
-  std::vector<double> fx, fy, fz, tx, ty, tz;  // on i [N], [N m]
-  void resize(std::size_t n) {
-    for (auto* v : {&i, &j, &slot}) v->resize(n);
-    for (auto* v : {&fx, &fy, &fz, &tx, &ty, &tz}) v->resize(n);
-  }
-};
-
-// Evaluates pairs k .. k + width(T) of the batch and stores their force and torque on i.
+// Evaluates pairs k .. k + width(T) of the batch and stores their force and torques.
 // kUniformMass: every particle has the inverse mass `uniform_inv_mass`, so sqrt(m_eff) of a pair
 // is one constant (the same bits the general path computes) and two gathers, a sqrt and a
-// division per pair are saved.
-template <class T, bool kUniformMass>
+// division per pair are saved. Lanes are independent and the vector body rounds exactly as the
+// scalar tail (only + - * / sqrt and selects), so which lane or tail a pair lands in does not
+// change its result.
+template <class T, bool kUniformMass, bool kPartnerTorque>
 [[gnu::always_inline]] inline void pair_contacts(const ParticleStore& p, NeighbourList& nl,
-                                                 PairBatch& b, std::size_t k,
+                                                 ContactPairs& b, std::size_t k,
                                                  const LinearSpringDashpot::Coefficients& law,
                                                  double dt, double uniform_inv_mass) {
   const std::uint32_t* i = b.i.data() + k;
@@ -83,6 +112,11 @@ template <class T, bool kUniformMass>
   lane.store(b.tx.data(), res.torque.x);
   lane.store(b.ty.data(), res.torque.y);
   lane.store(b.tz.data(), res.torque.z);
+  if constexpr (kPartnerTorque) {
+    lane.store(b.ux.data(), r_j * res.lever.x);
+    lane.store(b.uy.data(), r_j * res.lever.y);
+    lane.store(b.uz.data(), r_j * res.lever.z);
+  }
 }
 
 // Contact of i with box wall `wall` (infinite mass, at rest), history slot s.
@@ -98,8 +132,8 @@ LinearSpringDashpot::Result<double> wall_contact(NeighbourList& nl, std::uint32_
   const double delta = own.r - walls.gap_at(wall, pos);
   const Vec3<double> v_rel = own.v - cross(own.r * own.w, n);
   Vec3<double> xi{nl.xi_x[s], nl.xi_y[s], nl.xi_z[s]};
-  const auto res = LinearSpringDashpot::evaluate(law, delta > 0.0, n, delta,
-                                                 std::sqrt(1.0 / own.inv_m), own.r, v_rel, xi, dt);
+  const auto res =
+      LinearSpringDashpot::evaluate(law, delta > 0.0, n, delta, own.sqrt_m, own.r, v_rel, xi, dt);
   nl.xi_x[s] = static_cast<float>(xi.x);
   nl.xi_y[s] = static_cast<float>(xi.y);
   nl.xi_z[s] = static_cast<float>(xi.z);
@@ -109,107 +143,389 @@ LinearSpringDashpot::Result<double> wall_contact(NeighbourList& nl, std::uint32_
 // Particles are processed in blocks whose touching pairs fill about this many batch entries.
 constexpr std::size_t kBatchTarget = 512;
 
-// Phase 1: collects the touching pairs of particles [first, ...) into b until about
-// kBatchTarget are found; contacts that ended lose their history. Returns the end of the block.
-[[gnu::noinline]] std::uint32_t find_touching(const ParticleStore& p, NeighbourList& nl,
-                                              PairBatch& b, std::uint32_t first, std::uint32_t end,
-                                              std::size_t& count) {
-  const auto n = static_cast<std::uint32_t>(p.size());
-  std::uint32_t i = first;
-  count = 0;
-  for (; i < end && count < kBatchTarget; ++i) {
-    const std::uint32_t s_begin = nl.offsets[i], s_end = nl.offsets[i + 1];
-    if (b.i.size() < count + (s_end - s_begin)) b.resize(2 * (count + (s_end - s_begin)));
-    const double xi = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i];
-    for (std::uint32_t s = s_begin; s < s_end; ++s) {
-      const std::uint32_t j = nl.partner[s];
-      if (j >= n) break;  // walls come last
-      const double dx = xi - p.x[j], dy = yi - p.y[j], dz = zi - p.z[j];
-      const double reach = ri + double(p.radius[j]);
-      const bool touching = dx * dx + dy * dy + dz * dz < reach * reach;
-      b.i[count] = i;  // written always, kept only if touching: no branch to mispredict
-      b.j[count] = j;
-      b.slot[count] = s;
-      count += touching;
-      if (!touching) nl.xi_x[s] = nl.xi_y[s] = nl.xi_z[s] = 0.0f;
-    }
+// Appends the touching pairs of particle i with partners in [j_lo, j_hi) to b (slots s .. of
+// i's list, which ascend); contacts that ended lose their history.
+[[gnu::always_inline]] inline void collect(const ParticleStore& p, NeighbourList& nl,
+                                           ContactPairs& b, std::uint32_t i, std::uint32_t s,
+                                           std::uint32_t s_end, std::uint32_t j_hi) {
+  b.ensure(b.count + (s_end - s), b.ended_count + (s_end - s));
+  const double xi = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i];
+  const double* __restrict px = p.x.data();
+  const double* __restrict py = p.y.data();
+  const double* __restrict pz = p.z.data();
+  const float* __restrict pr = p.radius.data();
+  const std::uint32_t* __restrict partner = nl.partner.data();
+  std::uint32_t* __restrict bi = b.i.data();
+  std::uint32_t* __restrict bj = b.j.data();
+  std::uint32_t* __restrict bs = b.slot.data();
+  std::uint32_t* __restrict ended = b.ended.data();
+  std::size_t count = b.count, ended_count = b.ended_count;
+  for (; s < s_end; ++s) {
+    const std::uint32_t j = partner[s];
+    if (j >= j_hi) break;  // later ranges, then walls
+    const double dx = xi - px[j], dy = yi - py[j], dz = zi - pz[j];
+    const double reach = ri + double(pr[j]);
+    const bool touching = dx * dx + dy * dy + dz * dz < reach * reach;
+    // Written always, kept only where they apply: no branch to mispredict.
+    bi[count] = i;
+    bj[count] = j;
+    bs[count] = s;
+    count += touching;
+    ended[ended_count] = s;  // not touching: the history is dropped (drop_ended)
+    ended_count += !touching;
   }
-  return i;
+  b.count = count;
+  b.ended_count = ended_count;
+}
+
+// Drops the history of the slots collect() found apart.
+[[gnu::always_inline]] inline void drop_ended(NeighbourList& nl, ContactPairs& b) {
+  for (std::size_t e = 0; e < b.ended_count; ++e) {
+    const std::uint32_t s = b.ended[e];
+    nl.xi_x[s] = nl.xi_y[s] = nl.xi_z[s] = 0.0f;
+  }
+  b.ended_count = 0;
+}
+
+#ifndef POLLEN_PREFETCH_FAR
+#define POLLEN_PREFETCH_FAR 1
+#endif
+constexpr bool kPrefetchFar = POLLEN_PREFETCH_FAR;
+constexpr std::uint32_t kFarAhead = 64;  // particles
+
+// Phase 1: collects the touching pairs of particles [first, ...) with partners below j_hi into
+// b until about kBatchTarget are found. Returns the end of the block.
+[[gnu::noinline]] std::size_t find_touching(const ParticleStore& p, NeighbourList& nl,
+                                            ContactPairs& b, const std::uint32_t* active,
+                                            std::size_t first, std::size_t end,
+                                            std::uint32_t j_hi) {
+  std::size_t k = first;
+  b.count = 0;
+  b.ended_count = 0;
+  std::uint32_t prefetched = 0;
+  for (; k < end && b.count < kBatchTarget; ++k) {
+    const std::uint32_t i = active[k];
+    const std::uint32_t s_begin = nl.offsets[i], s_end = nl.offsets[i + 1];
+    if (kPrefetchFar && s_end > s_begin && nl.partner[s_begin] < j_hi) {
+      // The farthest partners (the next plane of cells) advance with i as a second stream
+      // per column, which the hardware prefetcher does not follow: one line per column ahead.
+      std::uint32_t s = s_end;
+      while (nl.partner[s - 1] >= j_hi) --s;
+      const std::uint32_t line = (nl.partner[s - 1] + kFarAhead) / 8;
+      if (line != prefetched && std::size_t(line) * 8 < p.size()) {
+        prefetched = line;
+        const std::size_t q = std::size_t(line) * 8;
+        for (const double* c : {p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(),
+                                p.vz.data(), p.wx.data(), p.wy.data(), p.wz.data(), p.fx.data(),
+                                p.fy.data(), p.fz.data(), p.tx.data(), p.ty.data(), p.tz.data()})
+          __builtin_prefetch(c + q);
+      }
+    }
+    collect(p, nl, b, i, s_begin, s_end, j_hi);
+  }
+  drop_ended(nl, b);
+  return k;
 }
 
 // Phase 2: the contact law on every collected pair, a vector of pairs at a time.
-template <bool kUniformMass>
-[[gnu::noinline]] void evaluate_pairs(const ParticleStore& p, NeighbourList& nl, PairBatch& b,
-                                      std::size_t count,
+template <bool kUniformMass, bool kPartnerTorque>
+[[gnu::noinline]] void evaluate_pairs(const ParticleStore& p, NeighbourList& nl, ContactPairs& b,
                                       const LinearSpringDashpot::Coefficients& law, double dt,
                                       double uniform_inv_mass) {
+  // A local copy: stores through the pair buffers cannot alias it, so its derived constants
+  // (1 / k_t, ...) are computed once, not per vector.
+  const LinearSpringDashpot::Coefficients c = law;
   std::size_t k = 0;
+  const std::size_t count = b.count;
   for (; k + simd::kWidth <= count; k += simd::kWidth)
-    pair_contacts<simd::Batch, kUniformMass>(p, nl, b, k, law, dt, uniform_inv_mass);
+    pair_contacts<simd::Batch, kUniformMass, kPartnerTorque>(p, nl, b, k, c, dt, uniform_inv_mass);
   for (; k < count; ++k)
-    pair_contacts<double, kUniformMass>(p, nl, b, k, law, dt, uniform_inv_mass);
+    pair_contacts<double, kUniformMass, kPartnerTorque>(p, nl, b, k, c, dt, uniform_inv_mass);
 }
 
-// Phase 3: each particle of [first, last) sums its pairs in list order, then its walls.
-[[gnu::noinline]] void sum_forces(ParticleStore& p, NeighbourList& nl, const PairBatch& b,
-                                  std::size_t count, std::uint32_t first, std::uint32_t last,
-                                  const BoxWalls& walls,
-                                  const LinearSpringDashpot::Coefficients& law, double dt) {
+void evaluate(const ParticleStore& p, NeighbourList& nl, ContactPairs& b,
+              const LinearSpringDashpot::Coefficients& law, double dt, double uniform_inv_mass,
+              bool uniform_radius) {
+  // Equal radii: the partner's torque equals the owner's (r_j lever = r_i lever), not stored.
+  if (uniform_inv_mass > 0.0 && uniform_radius) {
+    evaluate_pairs<true, false>(p, nl, b, law, dt, uniform_inv_mass);
+  } else if (uniform_inv_mass > 0.0) {
+    evaluate_pairs<true, true>(p, nl, b, law, dt, uniform_inv_mass);
+  } else {
+    evaluate_pairs<false, true>(p, nl, b, law, dt, 0.0);
+  }
+}
+
+// Read position in the buffered cross pairs of one boundary (a sequence of task buffers).
+struct CrossCursor {
+  const ContactPairs* t;
+  const ContactPairs* t_end;
+  std::size_t q;
+  bool at(std::uint32_t i) const { return t != t_end && t->i[q] == i; }
+  void next() {
+    if (++q < t->count) return;
+    q = 0;
+    for (++t; t != t_end && t->count == 0; ++t) {
+    }
+  }
+  void skip_below(std::uint32_t i) {
+    while (t != t_end && t->count == 0) ++t;
+    while (t != t_end && t->i[q] < i) next();
+  }
+};
+
+// Phase 3: each particle of [first, last) sums, after the contributions of its lower partners
+// already in p.f, p.t, its own pairs in list order (and gives each partner its share), then
+// its pairs with later ranges, then its walls. Torques first, then forces and walls: one
+// component set at a time keeps the loop's pointers in registers.
+//   a*: the particle sums (p.t or p.f); own*: the pair values for the owner; other*: for the
+//   partner (added; for forces the owner's value is subtracted instead).
+template <bool kForce>
+[[gnu::always_inline]] inline void sum_part(
+    double* __restrict ax, double* __restrict ay, double* __restrict az,
+    const double* __restrict own_x, const double* __restrict own_y, const double* __restrict own_z,
+    const double* __restrict other_x, const double* __restrict other_y,
+    const double* __restrict other_z, const std::uint32_t* __restrict bi,
+    const std::uint32_t* __restrict bj, std::size_t count, const std::uint32_t* __restrict active,
+    std::size_t first, std::size_t last, const std::uint32_t* __restrict offsets,
+    const std::uint8_t* __restrict has_lower, CrossCursor* cursors, std::size_t cursor_count,
+    ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
+    const LinearSpringDashpot::Coefficients& law, double dt, double uniform_sqrt_m = 0.0) {
   const auto n = static_cast<std::uint32_t>(p.size());
   std::size_t k = 0;
-  for (std::uint32_t i = first; i < last; ++i) {
-    Vec3<double> f{0.0, 0.0, 0.0}, t{0.0, 0.0, 0.0};
-    for (; k < count && b.i[k] == i; ++k) {
-      f += Vec3<double>{b.fx[k], b.fy[k], b.fz[k]};
-      t += Vec3<double>{b.tx[k], b.ty[k], b.tz[k]};
-    }
-    const std::uint32_t s_begin = nl.offsets[i], s_end = nl.offsets[i + 1];
-    // No partner in the list: the force stays the zero that the list build wrote (lists do
-    // not change between builds), which saves the dilute majority a 48-byte store.
+  for (std::size_t m = first; m < last; ++m) {
+    const std::uint32_t i = active[m];
+    const std::uint32_t s_begin = offsets[i], s_end = offsets[i + 1];
+    // No partner of its own: the sum is complete (contributions of lower partners) or the
+    // zero that the list build wrote (lists do not change between builds).
     if (s_end == s_begin) continue;
-    if (nl.partner[s_end - 1] >= n) {
-      std::uint32_t s = s_end;
-      while (s > s_begin && nl.partner[s - 1] >= n) --s;
-      const Own own{{p.x[i], p.y[i], p.z[i]},
-                    {p.vx[i], p.vy[i], p.vz[i]},
-                    {p.wx[i], p.wy[i], p.wz[i]},
-                    double(p.radius[i]),
-                    double(p.inv_mass[i])};
-      for (; s < s_end; ++s) {
-        const auto r = wall_contact(nl, s, nl.partner[s] - n, walls, own, law, dt);
-        f += r.force;
-        t += r.torque;
+    Vec3<double> a{0.0, 0.0, 0.0};
+    if (has_lower[i]) a = {ax[i], ay[i], az[i]};
+    for (; k < count && bi[k] == i; ++k) {
+      a += Vec3<double>{own_x[k], own_y[k], own_z[k]};
+      const std::uint32_t j = bj[k];
+      if constexpr (kForce) {
+        ax[j] -= own_x[k];
+        ay[j] -= own_y[k];
+        az[j] -= own_z[k];
+      } else {
+        ax[j] += other_x[k];
+        ay[j] += other_y[k];
+        az[j] += other_z[k];
       }
     }
-    p.fx[i] = f.x;
-    p.fy[i] = f.y;
-    p.fz[i] = f.z;
-    p.tx[i] = t.x;
-    p.ty[i] = t.y;
-    p.tz[i] = t.z;
+    for (std::size_t c = 0; c < cursor_count; ++c) {
+      for (CrossCursor& cur = cursors[c]; cur.at(i); cur.next()) {
+        const ContactPairs& x = *cur.t;
+        if constexpr (kForce) {
+          a += Vec3<double>{x.fx[cur.q], x.fy[cur.q], x.fz[cur.q]};
+        } else {
+          a += Vec3<double>{x.tx[cur.q], x.ty[cur.q], x.tz[cur.q]};
+        }
+      }
+    }
+    if constexpr (kForce) {
+      if (nl.partner[s_end - 1] >= n) {
+        std::uint32_t s = s_end;
+        while (s > s_begin && nl.partner[s - 1] >= n) --s;
+        const Own own{
+            {p.x[i], p.y[i], p.z[i]},
+            {p.vx[i], p.vy[i], p.vz[i]},
+            {p.wx[i], p.wy[i], p.wz[i]},
+            double(p.radius[i]),
+            uniform_sqrt_m > 0.0 ? uniform_sqrt_m : std::sqrt(1.0 / double(p.inv_mass[i]))};
+        Vec3<double> t{p.tx[i], p.ty[i], p.tz[i]};
+        for (; s < s_end; ++s) {
+          const auto r = wall_contact(nl, s, nl.partner[s] - n, walls, own, law, dt);
+          a += r.force;
+          t += r.torque;
+        }
+        p.tx[i] = t.x;
+        p.ty[i] = t.y;
+        p.tz[i] = t.z;
+      }
+    }
+    ax[i] = a.x;
+    ay[i] = a.y;
+    az[i] = a.z;
   }
+}
+
+[[gnu::noinline]] void sum_torques(ParticleStore& p, NeighbourList& nl, const ContactPairs& b,
+                                   bool uniform_radius, const std::uint32_t* active,
+                                   std::size_t first, std::size_t last, CrossCursor* cursors,
+                                   std::size_t cursor_count, const BoxWalls& walls,
+                                   const LinearSpringDashpot::Coefficients& law, double dt) {
+  const double* ox = uniform_radius ? b.tx.data() : b.ux.data();
+  const double* oy = uniform_radius ? b.ty.data() : b.uy.data();
+  const double* oz = uniform_radius ? b.tz.data() : b.uz.data();
+  sum_part<false>(p.tx.data(), p.ty.data(), p.tz.data(), b.tx.data(), b.ty.data(), b.tz.data(), ox,
+                  oy, oz, b.i.data(), b.j.data(), b.count, active, first, last, nl.offsets.data(),
+                  nl.has_lower.data(), cursors, cursor_count, p, nl, walls, law, dt);
+}
+
+[[gnu::noinline]] void sum_forces(ParticleStore& p, NeighbourList& nl, const ContactPairs& b,
+                                  const std::uint32_t* active, std::size_t first, std::size_t last,
+                                  CrossCursor* cursors, std::size_t cursor_count,
+                                  const BoxWalls& walls,
+                                  const LinearSpringDashpot::Coefficients& law, double dt,
+                                  double uniform_sqrt_m = 0.0) {
+  sum_part<true>(p.fx.data(), p.fy.data(), p.fz.data(), b.fx.data(), b.fy.data(), b.fz.data(),
+                 nullptr, nullptr, nullptr, b.i.data(), b.j.data(), b.count, active, first, last,
+                 nl.offsets.data(), nl.has_lower.data(), cursors, cursor_count, p, nl, walls, law,
+                 dt, uniform_sqrt_m);
+}
+
+// Cross pairs of a boundary are collected over windows of this many owners, one task each.
+constexpr std::uint32_t kWindowChunk = 4096;
+
+#ifndef POLLEN_RANGES_PER_THREAD
+#define POLLEN_RANGES_PER_THREAD 1
+#endif
+
+// Ranges for the sweep: one per thread (measured: 8 per thread, for the scheduler to balance,
+// cost 6 % more CPU time on the bed, N = 1e6, for the pairs across ranges and the owner windows
+// scanned per boundary), each at least 4 max_span long unless there are more threads than that
+// allows (each boundary buffers about one plane of cells' worth of pairs).
+std::size_t range_count(std::size_t n, std::uint32_t max_span) {
+  const auto limit = static_cast<std::size_t>(
+      tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
+  const std::size_t threads = std::max<std::size_t>(
+      1, std::min<std::size_t>(limit, tbb::this_task_arena::max_concurrency()));
+  const std::size_t by_span = n / (4 * std::max<std::size_t>(1, max_span));
+  return std::max<std::size_t>(
+      1, std::min(n, std::max(threads, std::min(POLLEN_RANGES_PER_THREAD * threads, by_span))));
 }
 
 }  // namespace
 
 void contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
-                  const LinearSpringDashpot::Coefficients& law, double dt,
-                  double uniform_inv_mass) {
+                  const LinearSpringDashpot::Coefficients& law, double dt, double uniform_inv_mass,
+                  ContactScratch& scratch) {
   const auto n = static_cast<std::uint32_t>(p.size());
-  parallel_for(tbb::blocked_range<std::uint32_t>(0, n, 1024), [&](const auto& range) {
-    PairBatch b;
-    for (std::uint32_t first = range.begin(); first < range.end();) {
-      std::size_t count = 0;
-      const std::uint32_t last = find_touching(p, nl, b, first, range.end(), count);
-      if (uniform_inv_mass > 0.0) {
-        evaluate_pairs<true>(p, nl, b, count, law, dt, uniform_inv_mass);
-      } else {
-        evaluate_pairs<false>(p, nl, b, count, law, dt, 0.0);
+  if (n == 0) return;
+  // Equal masses: the walls' sqrt(m), the same bits as per particle.
+  const double uniform_sqrt_m = uniform_inv_mass > 0.0 ? std::sqrt(1.0 / uniform_inv_mass) : 0.0;
+  // Ranges of about equal work (particles + list slots); any cut gives the same results.
+  const auto ranges = static_cast<std::uint32_t>(
+      scratch.ranges > 0 ? std::min<std::size_t>(scratch.ranges, n) : range_count(n, nl.max_span));
+  std::vector<std::uint32_t> bound(ranges + 1, n);
+  bound[0] = 0;
+  const double total = double(nl.offsets[n]) + double(n);
+  for (std::uint32_t r = 1; r < ranges; ++r) {
+    const double target = total * r / ranges;
+    std::uint32_t lo = bound[r - 1], hi = n;  // first i with offsets[i] + i >= target
+    while (lo < hi) {
+      const std::uint32_t mid = lo + (hi - lo) / 2;
+      if (double(nl.offsets[mid]) + double(mid) < target)
+        lo = mid + 1;
+      else
+        hi = mid;
+    }
+    bound[r] = lo;
+  }
+
+  // Cross pairs of boundary r (owner i < bound[r] <= partner j < bound[r + 1]): the owners lie
+  // within max_span below the boundary. Tasks [task_begin[r], task_begin[r + 1]).
+  std::vector<std::size_t> task_begin(ranges + 1, 0);
+  std::vector<std::uint32_t> window_lo(ranges, 0);
+  for (std::uint32_t r = 1; r < ranges; ++r) {
+    window_lo[r] = bound[r] > nl.max_span ? bound[r] - nl.max_span : 0;
+    task_begin[r + 1] = task_begin[r] + (bound[r] - window_lo[r] + kWindowChunk - 1) / kWindowChunk;
+  }
+  task_begin[0] = task_begin[1] = 0;
+  const std::size_t tasks = task_begin[ranges];
+  if (scratch.cross.size() < tasks) scratch.cross.resize(tasks);
+  std::vector<std::uint32_t> task_boundary(tasks);
+  for (std::uint32_t r = 1; r < ranges; ++r)
+    for (std::size_t t = task_begin[r]; t < task_begin[r + 1]; ++t) task_boundary[t] = r;
+  parallel_for(tbb::blocked_range<std::size_t>(0, tasks, 1), [&](const auto& tr) {
+    for (std::size_t t = tr.begin(); t != tr.end(); ++t) {
+      const std::uint32_t r = task_boundary[t];
+      const std::uint32_t i_lo = window_lo[r] + std::uint32_t(t - task_begin[r]) * kWindowChunk;
+      const std::uint32_t i_hi = std::min(bound[r], i_lo + kWindowChunk);
+      ContactPairs& b = scratch.cross[t];
+      b.count = 0;
+      b.ended_count = 0;
+      for (std::uint32_t i = i_lo; i < i_hi; ++i) {
+        std::uint32_t s = nl.offsets[i];
+        const std::uint32_t s_end = nl.offsets[i + 1];
+        while (s < s_end && nl.partner[s] < bound[r]) ++s;
+        collect(p, nl, b, i, s, s_end, bound[r + 1]);
       }
-      sum_forces(p, nl, b, count, first, last, walls, law, dt);
-      first = last;
+      drop_ended(nl, b);
+      evaluate(p, nl, b, law, dt, uniform_inv_mass, nl.uniform_radius);
     }
   });
+
+  if (scratch.own.size() < ranges) scratch.own.resize(ranges);
+  parallel_for(tbb::blocked_range<std::uint32_t>(0, ranges, 1), [&](const auto& rr) {
+    std::vector<CrossCursor> cursors, torque_cursors;
+    for (std::uint32_t r = rr.begin(); r != rr.end(); ++r) {
+      ContactPairs& b = scratch.own[r];
+      const std::uint32_t a = bound[r], e = bound[r + 1];
+      if (a == e) continue;
+      const auto sub = [&](const std::vector<std::uint32_t>& v) {
+        return std::pair<std::size_t, std::size_t>{
+            std::lower_bound(v.begin(), v.end(), a) - v.begin(),
+            std::lower_bound(v.begin(), v.end(), e) - v.begin()};
+      };
+      const auto [z_begin, z_end] = sub(nl.receivers);
+      for (std::size_t z = z_begin; z < z_end; ++z) {
+        const std::uint32_t i = nl.receivers[z];
+        p.fx[i] = p.fy[i] = p.fz[i] = 0.0;
+        p.tx[i] = p.ty[i] = p.tz[i] = 0.0;
+      }
+      // Contributions of the lower partners before the range come first, in ascending owner
+      // order (the buffers hold the pairs in that order).
+      for (std::size_t t = task_begin[r]; t < task_begin[r + 1]; ++t) {
+        const ContactPairs& x = scratch.cross[t];
+        const bool same = nl.uniform_radius;  // the partner's torque is the owner's
+        const double* ux = same ? x.tx.data() : x.ux.data();
+        const double* uy = same ? x.ty.data() : x.uy.data();
+        const double* uz = same ? x.tz.data() : x.uz.data();
+        for (std::size_t q = 0; q < x.count; ++q) {
+          const std::uint32_t j = x.j[q];
+          p.fx[j] -= x.fx[q];
+          p.fy[j] -= x.fy[q];
+          p.fz[j] -= x.fz[q];
+          p.tx[j] += ux[q];
+          p.ty[j] += uy[q];
+          p.tz[j] += uz[q];
+        }
+      }
+      cursors.clear();
+      for (std::uint32_t m = r + 1; m < ranges; ++m) {
+        const ContactPairs* base = scratch.cross.data();
+        const std::size_t first =
+            task_begin[m] + (a > window_lo[m] ? (a - window_lo[m]) / kWindowChunk : 0);
+        CrossCursor c{base + std::min(first, task_begin[m + 1]), base + task_begin[m + 1], 0};
+        c.skip_below(a);
+        cursors.push_back(c);
+      }
+      const auto [k_begin, k_end] = sub(nl.active);
+      const std::uint32_t* act = nl.active.data();
+      for (std::size_t first = k_begin; first < k_end;) {
+        const std::size_t last = find_touching(p, nl, b, act, first, k_end, e);
+        evaluate(p, nl, b, law, dt, uniform_inv_mass, nl.uniform_radius);
+        // The torque pass reads the cross pairs with copies of the cursors; the force pass,
+        // second, advances them.
+        torque_cursors.assign(cursors.begin(), cursors.end());
+        sum_torques(p, nl, b, nl.uniform_radius, act, first, last, torque_cursors.data(),
+                    torque_cursors.size(), walls, law, dt);
+        sum_forces(p, nl, b, act, first, last, cursors.data(), cursors.size(), walls, law, dt,
+                   uniform_sqrt_m);
+        first = last;
+      }
+    }
+  });
+}
+
+void contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
+                  const LinearSpringDashpot::Coefficients& law, double dt,
+                  double uniform_inv_mass) {
+  ContactScratch scratch;
+  contact_pass(p, nl, walls, law, dt, uniform_inv_mass, scratch);
 }
 
 }  // namespace pollen

@@ -10,6 +10,7 @@
 #include "kernels/contact/linear_spring_dashpot.hpp"
 #include "kernels/vec3.hpp"
 #include "src/dem/box_walls.hpp"
+#include "src/dem/contact_pass.hpp"
 #include "src/dem/neighbour_list.hpp"
 #include "src/particles/cell_list.hpp"
 #include "src/particles/particle_store.hpp"
@@ -52,6 +53,9 @@ class DemSystem {
   const LinearSpringDashpot::Coefficients& law() const { return m_law; }
   ParticleStore& particles() { return m_p; }
   const ParticleStore& particles() const { return m_p; }
+  /// Number of contiguous ranges the contact pass cuts the particles into (0: one per
+  /// thread). The results do not depend on it; tests check that.
+  void set_contact_ranges(std::size_t ranges) { m_contact_scratch.ranges = ranges; }
   const NeighbourList& neighbours() const { return m_list; }
   NeighbourList& neighbours() { return m_list; }
   std::uint64_t steps() const { return m_steps; }
@@ -76,6 +80,7 @@ class DemSystem {
   CellList m_cells;
   NeighbourList m_list, m_old_list;
   NeighbourBuildScratch m_build_scratch;
+  ContactScratch m_contact_scratch;
   std::vector<std::uint64_t> m_keys;
   std::vector<std::uint32_t> m_new_of_old;
   std::vector<std::uint8_t> m_removed;

@@ -3,6 +3,9 @@
 #include <tbb/blocked_range.h>
 
 #include <algorithm>
+#include <atomic>
+#include <limits>
+#include <utility>
 
 #include "src/util/parallel.hpp"
 
@@ -10,7 +13,20 @@ namespace pollen {
 
 std::size_t NeighbourList::bytes() const {
   return offsets.capacity() * 4 + partner.capacity() * 4 +
-         (xi_x.capacity() + xi_y.capacity() + xi_z.capacity()) * 4;
+         (xi_x.capacity() + xi_y.capacity() + xi_z.capacity()) * 4 + has_lower.capacity() +
+         (active.capacity() + receivers.capacity()) * 4;
+}
+
+std::size_t NeighbourList::find(std::uint32_t i, std::uint32_t j, double& sign) const {
+  const auto n = static_cast<std::uint32_t>(particles());
+  sign = 1.0;
+  if (j < n && j < i) {
+    std::swap(i, j);
+    sign = -1.0;
+  }
+  for (std::uint32_t s = offsets[i]; s < offsets[i + 1]; ++s)
+    if (partner[s] == j) return s;
+  return slots();
 }
 
 void NeighbourList::clear_history() {
@@ -22,17 +38,19 @@ void NeighbourList::clear_history() {
 namespace {
 constexpr std::size_t kCellsPerChunk = 512;
 
-// Appends to `partners` the neighbours of particle i found in the given rows, then its walls.
+// Appends to `partners` the neighbours j > i of particle i found in the given rows, then its
+// walls.
 void find_partners(const ParticleStore& p, std::uint32_t i, const CellList::RowCursor::Range* rows,
                    unsigned row_count, const BoxWalls& walls, double skin,
                    std::vector<std::uint32_t>& partners, std::uint32_t n) {
   const double xi = p.x[i], yi = p.y[i], zi = p.z[i];
-  const double reach_i = double(p.radius[i]) + skin;
+  const double r_i = p.radius[i], reach_i = r_i + skin;
   for (unsigned r = 0; r < row_count; ++r) {
     for (std::uint32_t j = rows[r].begin; j < rows[r].end; ++j) {
       const double dx = xi - p.x[j], dy = yi - p.y[j], dz = zi - p.z[j];
-      const double reach = reach_i + double(p.radius[j]);
-      if (dx * dx + dy * dy + dz * dz < reach * reach && j != i) partners.push_back(j);
+      // (r_i + r_j) + skin: the same bits whichever particle is the owner.
+      const double reach = (r_i + double(p.radius[j])) + skin;
+      if (dx * dx + dy * dy + dz * dz < reach * reach && j > i) partners.push_back(j);
     }
   }
   const double pos[3] = {xi, yi, zi};
@@ -56,6 +74,7 @@ void build_neighbour_list(const ParticleStore& p, const CellList& cells, const B
   const std::size_t chunks = (n_cells + kCellsPerChunk - 1) / kCellsPerChunk;
   scratch.chunk_partners.resize(chunks);
   out.offsets.assign(std::size_t{n} + 1, 0);
+  out.has_lower.resize(n);
 
   // Pass 1: partners per chunk of cells (each chunk's particles are contiguous).
   parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const auto& r) {
@@ -66,7 +85,7 @@ void build_neighbour_list(const ParticleStore& p, const CellList& cells, const B
       const std::size_t c_end = std::min(n_cells, (ch + 1) * kCellsPerChunk);
       CellList::RowCursor cursor(cells, ch * kCellsPerChunk);
       for (std::size_t c = ch * kCellsPerChunk; c < c_end; ++c) {
-        const unsigned row_count = cursor.rows(c, rows);
+        const unsigned row_count = cursor.rows(c, rows, /*upper_only=*/true);
         for (std::uint32_t i = cells.cell_begin(c); i < cells.cell_end(c); ++i) {
           const std::size_t before = partners.size();
           find_partners(p, i, rows.data(), row_count, walls, skin, partners, n);
@@ -75,7 +94,16 @@ void build_neighbour_list(const ParticleStore& p, const CellList& cells, const B
       }
     }
   });
-  for (std::size_t i = 0; i < n; ++i) out.offsets[i + 1] += out.offsets[i];
+  // Exact sizes (memory per particle is a budget): counted first.
+  std::size_t n_active = 0;
+  for (std::uint32_t i = 0; i < n; ++i) n_active += out.offsets[i + 1] > 0;
+  out.active.clear();
+  if (out.active.capacity() > 2 * n_active) out.active.shrink_to_fit();
+  out.active.reserve(n_active);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (out.offsets[i + 1] > 0) out.active.push_back(i);  // still the count here
+    out.offsets[i + 1] += out.offsets[i];
+  }
   const std::size_t slots = out.offsets[n];
   out.partner.resize(slots);
   out.xi_x.resize(slots);
@@ -92,25 +120,80 @@ void build_neighbour_list(const ParticleStore& p, const CellList& cells, const B
       std::copy(partners.begin(), partners.end(), out.partner.begin() + out.offsets[first]);
     }
   });
+  // Receivers: every partner of some lower list. Several lists may flag the same particle;
+  // relaxed atomic stores of the same value 1, so the result does not depend on the order.
+  std::fill(out.has_lower.begin(), out.has_lower.end(), std::uint8_t{0});
   parallel_for(tbb::blocked_range<std::uint32_t>(0, n, 4096), [&](const auto& r) {
-    for (std::uint32_t i = r.begin(); i != r.end(); ++i) {
-      const std::uint32_t s_begin = out.offsets[i], s_end = out.offsets[i + 1];
-      for (std::uint32_t s = s_begin; s < s_end; ++s) {
-        out.xi_x[s] = out.xi_y[s] = out.xi_z[s] = 0.0f;
-      }
-      if (n_old == 0 || old_of_new.empty()) continue;
-      const std::uint32_t o = old_of_new[i];
+    for (std::uint32_t i = r.begin(); i != r.end(); ++i)
+      for (std::uint32_t s = out.offsets[i]; s < out.offsets[i + 1] && out.partner[s] < n; ++s)
+        std::atomic_ref<std::uint8_t>(out.has_lower[out.partner[s]])
+            .store(1, std::memory_order_relaxed);
+  });
+  out.receivers.clear();
+  std::size_t n_receivers = 0;
+  for (std::uint32_t i = 0; i < n; ++i) n_receivers += out.has_lower[i];
+  if (out.receivers.capacity() > 2 * n_receivers) out.receivers.shrink_to_fit();
+  out.receivers.reserve(n_receivers);
+  for (std::uint32_t i = 0; i < n; ++i)
+    if (out.has_lower[i]) out.receivers.push_back(i);
+
+  out.max_span = parallel_reduce(
+      tbb::blocked_range<std::uint32_t>(0, n, 4096), std::uint32_t{0},
+      [&](const auto& r, std::uint32_t span) {
+        for (std::uint32_t i = r.begin(); i != r.end(); ++i) {
+          const std::uint32_t s_begin = out.offsets[i], s_end = out.offsets[i + 1];
+          std::fill(out.xi_x.begin() + s_begin, out.xi_x.begin() + s_end, 0.0f);
+          std::fill(out.xi_y.begin() + s_begin, out.xi_y.begin() + s_end, 0.0f);
+          std::fill(out.xi_z.begin() + s_begin, out.xi_z.begin() + s_end, 0.0f);
+          for (std::uint32_t s = s_begin; s < s_end && out.partner[s] < n; ++s)
+            span = std::max(span, out.partner[s] - i);
+        }
+        return span;
+      },
+      [](std::uint32_t a, std::uint32_t b) { return std::max(a, b); });
+  (void)old_of_new;  // the carry-over walks the old list and needs only new_of_old
+  const auto [r_min, r_max] = parallel_reduce(
+      tbb::blocked_range<std::uint32_t>(0, n, 1 << 14),
+      std::pair<float, float>{std::numeric_limits<float>::max(), 0.0f},
+      [&](const auto& r, std::pair<float, float> m) {
+        for (std::uint32_t i = r.begin(); i != r.end(); ++i) {
+          m.first = std::min(m.first, p.radius[i]);
+          m.second = std::max(m.second, p.radius[i]);
+        }
+        return m;
+      },
+      [](auto a, auto b) {
+        return std::pair<float, float>{std::min(a.first, b.first), std::max(a.second, b.second)};
+      });
+  out.uniform_radius = n > 0 && r_min == r_max;
+  if (n_old == 0 || new_of_old.empty()) return;
+  // Each old pair with history moves to the list of its new lower index, negated if the order
+  // of the two flipped. Pairs are unique, so every new slot is written at most once.
+  parallel_for(tbb::blocked_range<std::uint32_t>(0, n_old, 4096), [&](const auto& r) {
+    for (std::uint32_t o = r.begin(); o != r.end(); ++o) {
+      const std::uint32_t a = new_of_old[o];
+      if (a == kRemoved) continue;
       for (std::uint32_t t = old.offsets[o]; t < old.offsets[o + 1]; ++t) {
         if (old.xi_x[t] == 0.0f && old.xi_y[t] == 0.0f && old.xi_z[t] == 0.0f) continue;
         const std::uint32_t q_old = old.partner[t];
-        const std::uint32_t q =
-            q_old < n_old ? new_of_old[q_old] : n + (q_old - n_old);  // walls keep their number
-        if (q == kRemoved) continue;
-        for (std::uint32_t s = s_begin; s < s_end; ++s) {
+        std::uint32_t owner = a, q;
+        float sign = 1.0f;
+        if (q_old < n_old) {
+          q = new_of_old[q_old];
+          if (q == kRemoved) continue;
+          if (q < a) {
+            owner = q;
+            q = a;
+            sign = -1.0f;
+          }
+        } else {
+          q = n + (q_old - n_old);  // walls keep their number
+        }
+        for (std::uint32_t s = out.offsets[owner]; s < out.offsets[owner + 1]; ++s) {
           if (out.partner[s] == q) {
-            out.xi_x[s] = old.xi_x[t];
-            out.xi_y[s] = old.xi_y[t];
-            out.xi_z[s] = old.xi_z[t];
+            out.xi_x[s] = sign * old.xi_x[t];
+            out.xi_y[s] = sign * old.xi_y[t];
+            out.xi_z[s] = sign * old.xi_z[t];
             break;
           }
         }
