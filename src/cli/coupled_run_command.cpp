@@ -162,6 +162,7 @@ void run_coupled_case(CaseFile& file, const std::filesystem::path& out, int thre
                          "  \"particle_steps_per_second\": {:.6g},\n  \"R_out_final\": {:.6f},\n"
                          "  \"N_out\": {{{}}},\n  \"N_inside\": {},\n  \"peak_rss_bytes\": {},\n"
                          "  \"dem_steps_per_gas_step\": {},\n  \"gas_steps_not_converged\": {},\n"
+                         "  \"dem_seconds\": {:.6g},\n  \"coupling_seconds\": {:.6g},\n"
                          "  \"dt\": {:.6g},\n  \"dt_tsuji\": {:.6g},\n  \"threads\": {}\n}}\n",
                          n0, n0, steps, sys.time(), wall, particle_steps / wall, r_out, per_outlet,
                          sys.inside(), peak_rss_bytes(), c.coupling.dem_steps_per_gas_step,

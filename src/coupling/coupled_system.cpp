@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -29,6 +30,8 @@ CoupledSystem::CoupledSystem(std::unique_ptr<DemSystem> dem, std::unique_ptr<gas
 }
 
 void CoupledSystem::step() {
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
   if (m_dem->steps() % static_cast<std::uint64_t>(m_settings.dem_steps_per_gas_step) == 0) {
     // Particles that left during the last interval go now (a re-sort), so that neither the
     // void fraction nor the drag sees them.
@@ -45,8 +48,11 @@ void CoupledSystem::step() {
     m_leaving.clear();
     m_pending = 0;
   }
+  const auto t1 = clock::now();
   m_dem->step();
   remove_particles_through_outlets();
+  m_coupling_seconds += std::chrono::duration<double>(t1 - t0).count();
+  m_dem_seconds += std::chrono::duration<double>(clock::now() - t1).count();
 }
 
 void CoupledSystem::couple() {

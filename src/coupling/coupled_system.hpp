@@ -78,6 +78,11 @@ class CoupledSystem {
   /// Steps 1-3 of the scheme; done by step() when an interval starts.
   void couple();
 
+  /// Wall-clock seconds spent in the coupling and gas steps (couple()) and in the DEM steps
+  /// with the outlet scan, since construction.
+  double coupling_seconds() const { return m_coupling_seconds; }
+  double dem_seconds() const { return m_dem_seconds; }
+
   /// Particles that left but are still stored (removed at the next re-sort).
   std::uint64_t pending_removal() const { return m_pending; }
   /// Throws unless stored particles - pending = initial - counted out (nothing lost or
@@ -98,6 +103,7 @@ class CoupledSystem {
   OutletCounts m_out;
   std::vector<std::uint8_t> m_leaving;
   std::uint64_t m_pending = 0;
+  double m_coupling_seconds = 0.0, m_dem_seconds = 0.0;
   gas::StepReport m_last_gas;
 };
 
