@@ -166,7 +166,8 @@ void run_coupled_case(CaseFile& file, const std::filesystem::path& out, int thre
                          "  \"dt\": {:.6g},\n  \"dt_tsuji\": {:.6g},\n  \"threads\": {}\n}}\n",
                          n0, n0, steps, sys.time(), wall, particle_steps / wall, r_out, per_outlet,
                          sys.inside(), peak_rss_bytes(), c.coupling.dem_steps_per_gas_step,
-                         unconverged, c.dem.config.dt, c.dem.dt_tsuji, threads));
+                         unconverged, sys.dem_seconds(), sys.coupling_seconds(), c.dem.config.dt,
+                         c.dem.dt_tsuji, threads));
   log.line("R_out = {:.3f} % after {} s; {} gas steps did not reach the tolerance; wrote {}", r_out,
            sys.time(), unconverged, out.string());
 }
