@@ -82,6 +82,7 @@ void run_coupled_case(CaseFile& file, const std::filesystem::path& out, int thre
   }
   CoupledSystem sys(std::make_unique<DemSystem>(c.dem.config, std::move(particles)), std::move(gas),
                     c.coupling);
+  const std::size_t rss_startup = peak_rss_bytes();
 
   // runout.csv: t, R_out [%], N_out per outlet, N_inside; appended and flushed row by row.
   const auto& counts = sys.outlet_counts();
@@ -144,13 +145,21 @@ void run_coupled_case(CaseFile& file, const std::filesystem::path& out, int thre
   gas::GasFields shown = sys.gas().fields();
   shown.p = sys.gas().static_pressure();
   for (const auto& line : c.gas.probes) gas::write_probe_csv(out, g, shown, line);
-  {
+  const std::size_t rss_after_steps = peak_rss_bytes();
+  log.line("  peak memory: {:.3f} GB at start-up, {:.3f} GB after the steps ({:.0f} B/particle)",
+           1e-9 * double(rss_startup), 1e-9 * double(rss_after_steps),
+           double(rss_after_steps) / double(std::max<std::size_t>(n0, 1)));
+  if (c.particles_csv) {  // streamed: no copy of the whole table in memory
     const auto& q = sys.dem().particles();
-    std::string csv = "id,x,y,z,vx,vy,vz\n";
-    for (std::size_t i = 0; i < q.size(); ++i)
-      csv += fmt::format("{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", q.id[i], q.x[i],
-                         q.y[i], q.z[i], q.vx[i], q.vy[i], q.vz[i]);
-    write_text(out / "particles_final.csv", csv);
+    const auto tmp = (out / "particles_final.csv.tmp").string();
+    {
+      auto csv = fmt::output_file(tmp);
+      csv.print("id,x,y,z,vx,vy,vz\n");
+      for (std::size_t i = 0; i < q.size(); ++i)
+        csv.print("{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", q.id[i], q.x[i], q.y[i],
+                  q.z[i], q.vx[i], q.vy[i], q.vz[i]);
+    }
+    std::filesystem::rename(tmp, out / "particles_final.csv");
   }
   std::string per_outlet;
   for (std::size_t k = 0; k < counts.names.size(); ++k)
@@ -165,7 +174,7 @@ void run_coupled_case(CaseFile& file, const std::filesystem::path& out, int thre
                          "  \"dem_seconds\": {:.6g},\n  \"coupling_seconds\": {:.6g},\n"
                          "  \"dt\": {:.6g},\n  \"dt_tsuji\": {:.6g},\n  \"threads\": {}\n}}\n",
                          n0, n0, steps, sys.time(), wall, particle_steps / wall, r_out, per_outlet,
-                         sys.inside(), peak_rss_bytes(), c.coupling.dem_steps_per_gas_step,
+                         sys.inside(), rss_after_steps, c.coupling.dem_steps_per_gas_step,
                          unconverged, sys.dem_seconds(), sys.coupling_seconds(), c.dem.config.dt,
                          c.dem.dt_tsuji, threads));
   log.line("R_out = {:.3f} % after {} s; {} gas steps did not reach the tolerance; wrote {}", r_out,

@@ -88,6 +88,13 @@ CoupledCase read_coupled_case(CaseFile& f) {
     f.fail("coupling.initial_gas", "expected \"established\" or \"at_rest\"");
   }
   c.runout_interval = f.number("output.runout_interval", 0.1, 1e-9, 1e9);
+  // A text table of every particle is about 140 B per particle (3.7 GB at full scale): by
+  // default only for runs of up to a million particles.
+  const auto& l = c.dem.layer;
+  const double layer_volume = (l.hi[0] - l.lo[0]) * (l.hi[1] - l.lo[1]) * (l.hi[2] - l.lo[2]);
+  const double expected = l.solid_fraction * layer_volume /
+                          (3.141592653589793 / 6.0 * l.diameter * l.diameter * l.diameter);
+  c.particles_csv = f.boolean("output.particles_csv", expected <= 1e6);
   return c;
 }
 
