@@ -145,9 +145,10 @@ constexpr std::size_t kBatchTarget = 512;
 
 // Appends the touching pairs of particle i with partners in [j_lo, j_hi) to b (slots s .. of
 // i's list, which ascend); contacts that ended lose their history.
-[[gnu::always_inline]] inline void collect(const ParticleStore& p, NeighbourList& nl,
-                                           ContactPairs& b, std::uint32_t i, std::uint32_t s,
-                                           std::uint32_t s_end, std::uint32_t j_hi) {
+[[gnu::always_inline]] inline std::uint32_t collect(const ParticleStore& p, NeighbourList& nl,
+                                                    ContactPairs& b, std::uint32_t i,
+                                                    std::uint32_t s, std::uint32_t s_end,
+                                                    std::uint32_t j_hi) {
   b.ensure(b.count + (s_end - s), b.ended_count + (s_end - s));
   const double xi = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i];
   const double* __restrict px = p.x.data();
@@ -176,6 +177,7 @@ constexpr std::size_t kBatchTarget = 512;
   }
   b.count = count;
   b.ended_count = ended_count;
+  return s;  // first slot not examined (later ranges, walls) or s_end
 }
 
 // Drops the history of the slots collect() found apart.
@@ -202,6 +204,7 @@ constexpr std::uint32_t kFarAhead = 64;  // particles
   std::size_t k = first;
   b.count = 0;
   b.ended_count = 0;
+  b.work_count = 0;
   std::uint32_t prefetched = 0;
   for (; k < end && b.count < kBatchTarget; ++k) {
     const std::uint32_t i = active[k];
@@ -221,7 +224,14 @@ constexpr std::uint32_t kFarAhead = 64;  // particles
           __builtin_prefetch(c + q);
       }
     }
-    collect(p, nl, b, i, s_begin, s_end, j_hi);
+    const std::size_t before = b.count;
+    const std::uint32_t stop = collect(p, nl, b, i, s_begin, s_end, j_hi);
+    // Particles with something to add (touching pairs, pairs with later ranges, walls) are
+    // the sums' work; the others keep the zero or the lower partners' sum already in p.f.
+    if (b.count > before || stop < s_end) {
+      if (b.work.size() <= b.work_count) b.work.resize(2 * b.work_count + 64);
+      b.work[b.work_count++] = i;
+    }
   }
   drop_ended(nl, b);
   return k;
@@ -287,20 +297,25 @@ template <bool kForce>
     const double* __restrict other_x, const double* __restrict other_y,
     const double* __restrict other_z, const std::uint32_t* __restrict bi,
     const std::uint32_t* __restrict bj, std::size_t count, const std::uint32_t* __restrict active,
-    std::size_t first, std::size_t last, const std::uint32_t* __restrict offsets,
+    std::size_t first, std::size_t last, const std::uint32_t* __restrict work,
+    std::size_t work_count, const std::uint32_t* __restrict offsets,
     const std::uint8_t* __restrict has_lower, CrossCursor* cursors, std::size_t cursor_count,
     ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
     const LinearSpringDashpot::Coefficients& law, double dt, double uniform_sqrt_m = 0.0) {
   const auto n = static_cast<std::uint32_t>(p.size());
   std::size_t k = 0;
-  for (std::size_t m = first; m < last; ++m) {
-    const std::uint32_t i = active[m];
+  (void)first;
+  (void)last;
+  (void)active;
+  for (std::size_t m = 0; m < work_count; ++m) {
+    const std::uint32_t i = work[m];
     const std::uint32_t s_begin = offsets[i], s_end = offsets[i + 1];
     // No partner of its own: the sum is complete (contributions of lower partners) or the
     // zero that the list build wrote (lists do not change between builds).
     if (s_end == s_begin) continue;
-    Vec3<double> a{0.0, 0.0, 0.0};
-    if (has_lower[i]) a = {ax[i], ay[i], az[i]};
+    (void)has_lower;
+    // Zeroed at the start of the pass, then the lower partners' contributions.
+    Vec3<double> a{ax[i], ay[i], az[i]};
     for (; k < count && bi[k] == i; ++k) {
       a += Vec3<double>{own_x[k], own_y[k], own_z[k]};
       const std::uint32_t j = bj[k];
@@ -360,8 +375,9 @@ template <bool kForce>
   const double* oy = uniform_radius ? b.ty.data() : b.uy.data();
   const double* oz = uniform_radius ? b.tz.data() : b.uz.data();
   sum_part<false>(p.tx.data(), p.ty.data(), p.tz.data(), b.tx.data(), b.ty.data(), b.tz.data(), ox,
-                  oy, oz, b.i.data(), b.j.data(), b.count, active, first, last, nl.offsets.data(),
-                  nl.has_lower.data(), cursors, cursor_count, p, nl, walls, law, dt);
+                  oy, oz, b.i.data(), b.j.data(), b.count, active, first, last, b.work.data(),
+                  b.work_count, nl.offsets.data(), nl.has_lower.data(), cursors, cursor_count, p,
+                  nl, walls, law, dt);
 }
 
 [[gnu::noinline]] void sum_forces(ParticleStore& p, NeighbourList& nl, const ContactPairs& b,
@@ -372,8 +388,8 @@ template <bool kForce>
                                   double uniform_sqrt_m = 0.0) {
   sum_part<true>(p.fx.data(), p.fy.data(), p.fz.data(), b.fx.data(), b.fy.data(), b.fz.data(),
                  nullptr, nullptr, nullptr, b.i.data(), b.j.data(), b.count, active, first, last,
-                 nl.offsets.data(), nl.has_lower.data(), cursors, cursor_count, p, nl, walls, law,
-                 dt, uniform_sqrt_m);
+                 b.work.data(), b.work_count, nl.offsets.data(), nl.has_lower.data(), cursors,
+                 cursor_count, p, nl, walls, law, dt, uniform_sqrt_m);
 }
 
 // Cross pairs of a boundary are collected over windows of this many owners, one task each.
@@ -470,11 +486,24 @@ void contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
             std::lower_bound(v.begin(), v.end(), a) - v.begin(),
             std::lower_bound(v.begin(), v.end(), e) - v.begin()};
       };
-      const auto [z_begin, z_end] = sub(nl.receivers);
-      for (std::size_t z = z_begin; z < z_end; ++z) {
-        const std::uint32_t i = nl.receivers[z];
-        p.fx[i] = p.fy[i] = p.fz[i] = 0.0;
-        p.tx[i] = p.ty[i] = p.tz[i] = 0.0;
+      // Every particle that may get a contribution starts at zero (the others keep the zero
+      // of the list build).
+      // Every particle that may get a contribution starts at zero (the others keep the zero of
+      // the list build, so zeroing them too is harmless): the whole range where most particles
+      // have partners, else the two lists (branch-free; a particle in both is zeroed twice).
+      if (nl.active.size() + nl.receivers.size() > n) {
+        for (double* c :
+             {p.fx.data(), p.fy.data(), p.fz.data(), p.tx.data(), p.ty.data(), p.tz.data()})
+          std::fill(c + a, c + e, 0.0);
+      } else {
+        for (const auto* list : {&nl.receivers, &nl.active}) {
+          const auto [z_begin, z_end] = sub(*list);
+          for (std::size_t z = z_begin; z < z_end; ++z) {
+            const std::uint32_t i = (*list)[z];
+            p.fx[i] = p.fy[i] = p.fz[i] = 0.0;
+            p.tx[i] = p.ty[i] = p.tz[i] = 0.0;
+          }
+        }
       }
       // Contributions of the lower partners before the range come first, in ascending owner
       // order (the buffers hold the pairs in that order).

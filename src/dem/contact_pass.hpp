@@ -18,6 +18,8 @@ struct ContactPairs {
   std::size_t count = 0;
   std::vector<std::uint32_t> ended;  // slots found apart (their history is dropped)
   std::size_t ended_count = 0;
+  std::vector<std::uint32_t> work;  // particles of the block with something to sum
+  std::size_t work_count = 0;
   void ensure(std::size_t pairs, std::size_t ended_slots) {
     if (i.size() < pairs || ended.size() < ended_slots) grow(pairs, ended_slots);
   }
