@@ -6,7 +6,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "kernels/simd/lanes.hpp"
 #include "src/gas/probes.hpp"
 #include "src/util/parallel.hpp"
 

@@ -403,8 +403,7 @@ double GasSolver::solve_pressure_correction(double dt, int& sweeps) {
     sys.a_p[i] = a_p > 0.0 ? a_p : 1.0;
     sys.b[i] = -imbalance;
   });
-  // Boundary faces carry d only on outlets: clear it on the others so that stale values
-  // (a boundary momentum node never gets a d) cannot couple walls.
+  // p' starts from zero each outer iteration (it is a correction, not a field to continue).
   std::fill(m_p_correction.begin(), m_p_correction.end(), 0.0);
   sweeps = solve_pressure_system();
   const double continuity =
