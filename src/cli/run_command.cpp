@@ -38,6 +38,16 @@ CaseFile load_case(const RunOptions& o, DemCase& dem) {
   return f;
 }
 
+// Default output folder: runs/<case name>, or runs/<case name>_2, _3, ... if that exists, so
+// that an earlier run is never overwritten unless --out names its folder.
+std::filesystem::path fresh_run_folder(const std::string& case_path) {
+  const std::string stem = std::filesystem::path(case_path).stem().string();
+  std::filesystem::path out = std::filesystem::path("runs") / stem;
+  for (int n = 2; std::filesystem::exists(out); ++n)
+    out = std::filesystem::path("runs") / (stem + "_" + std::to_string(n));
+  return out;
+}
+
 // A case with a gas grid and no particles is a gas-only case.
 bool is_gas_only(const CaseFile& f) {
   return f.has("grid") && !f.has("particles");
@@ -53,8 +63,7 @@ void run_case(const RunOptions& o) {
   const int threads = o.threads > 0 ? o.threads : tbb::info::default_concurrency();
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   const std::filesystem::path out =
-      o.out.empty() ? std::filesystem::path("runs") / std::filesystem::path(o.case_path).stem()
-                    : std::filesystem::path(o.out);
+      o.out.empty() ? fresh_run_folder(o.case_path) : std::filesystem::path(o.out);
   if (CaseFile file = load_overridden(o); is_gas_only(file)) {
     run_gas_case(file, out, threads);
     return;
