@@ -21,6 +21,11 @@ CoupledSystem::CoupledSystem(std::unique_ptr<DemSystem> dem, std::unique_ptr<gas
     throw std::invalid_argument("coupling: dem_steps_per_gas_step must be at least 1");
   m_dem->particles().enable_fluid_force();
   m_initial = m_dem->particles().size();
+  // The particles are there from t = 0: the gas starts with their void fraction at both time
+  // levels, so the first gas step sees no d(eps)/dt from their sudden appearance.
+  m_deposit.void_fraction(m_gas->grid(), m_dem->particles(), m_settings.void_fraction,
+                          m_void_fraction);
+  m_gas->initialise_void_fraction(m_void_fraction);
   for (const auto& p : m_gas->boundaries().patches) {
     if (p.kind != gas::PatchKind::outlet) continue;
     m_out.names.push_back(p.name);
@@ -64,8 +69,8 @@ void CoupledSystem::couple() {
         "coupling.min_void_fraction = {}; the drag laws do not hold there (a gas cell smaller "
         "than a few particles, or particles packed into a corner)",
         time(), smallest, m_settings.min_void_fraction));
-  // The fluid force uses the gas state at the start of the interval and the new void fraction.
-  m_gas->fields().void_fraction = m_void_fraction;
+  // The fluid force uses the gas state at the start of the interval and the new void
+  // fraction; the gas keeps the old one until its step (for d(eps)/dt).
   compute_fluid_forces();
   m_deposit.interphase_force(g, m_dem->particles(), m_gas->fields().interphase_force);
   const double dt_gas = m_settings.dem_steps_per_gas_step * m_dem->config().dt;
@@ -101,10 +106,10 @@ void CoupledSystem::compute_fluid_forces() {
           const std::array<double, 3> x{p.x[i], p.y[i], p.z[i]};
           double eps;
           if (smoothed) {
-            eps = gas::sample(g, f.void_fraction, -1, x);
+            eps = gas::sample(g, m_void_fraction, -1, x);
           } else {
             const auto c = cell_of(g, x[0], x[1], x[2]);
-            eps = f.void_fraction[g.index(c[0], c[1], c[2])];
+            eps = m_void_fraction[g.index(c[0], c[1], c[2])];
           }
           double u_g[3];
           if (cell_velocity) {  // the cell's velocity: the mean of its two faces

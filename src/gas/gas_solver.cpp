@@ -531,6 +531,12 @@ StepReport GasSolver::outer_iteration(double dt) {
   return rep;
 }
 
+void GasSolver::initialise_void_fraction(const Field& void_fraction) {
+  m_f.void_fraction = void_fraction;
+  update_ghosts();
+  m_old.void_fraction = m_f.void_fraction;
+}
+
 StepReport GasSolver::step(double dt, const Field* void_fraction) {
   m_old = m_f;
   if (void_fraction) {

@@ -54,6 +54,10 @@ class GasSolver {
   /// One implicit time step of size dt: SIMPLE outer iterations until every residual is
   /// below the tolerance (or max_outer_iterations). Throws GasNotConverged naming the field,
   /// cell and step if a field turns non-finite.
+  /// Sets eps at the current and the previous time level (no d(eps)/dt from it): for
+  /// particles that are there from the start.
+  void initialise_void_fraction(const Field& void_fraction);
+
   /// `void_fraction`, if given, becomes eps at the new time level (the old one stays for
   /// the d(eps)/dt term).
   StepReport step(double dt, const Field* void_fraction = nullptr);
