@@ -1,6 +1,6 @@
 // Google Benchmarks of the gas solver's red-black SOR (src/gas/pressure_solver.hpp), with
-// cell_updates/s and bytes/cell_update, on the paper grid (50 x 20 x 20), a 2-D 128 x 128 x 1
-// and a 128^3 grid:
+// cell_updates/s and bytes/cell_update, on the paper grid (50 x 20 x 20), a 2-D 128 x 128 x 1,
+// a 100^3 (1 million cells) and a 128^3 grid:
 //   - BM_Sor: the solver's iteration (colour-packed coefficients, fused red/black row walk);
 //   - BM_SorUnpacked: the same driver on the padded arrays (whole mixed vectors, sor_row);
 //   - BM_SorUnfused: sor_row in the plain order, a full red sweep then a full black sweep;
@@ -181,7 +181,7 @@ void BM_Residual(benchmark::State& st) {
 }
 
 void Grids(benchmark::internal::Benchmark* b) {
-  b->Args({50, 20, 20})->Args({128, 128, 1})->Args({128, 128, 128});
+  b->Args({50, 20, 20})->Args({128, 128, 1})->Args({100, 100, 100})->Args({128, 128, 128});
   b->UseRealTime()->Unit(benchmark::kMicrosecond);
 }
 
