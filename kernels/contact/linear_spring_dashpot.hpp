@@ -98,8 +98,8 @@ struct LinearSpringDashpot {
     // The square root and division only when some lane slips (the same bits either way: a
     // lane that sticks scales by exactly 1).
     if (simd::any(slips)) {
-      const T scale = simd::select(
-          slips, f_t_max / simd::sqrt(simd::select(slips, f_t_len2, T(1.0))), T(1.0));
+      const T scale =
+          simd::select(slips, f_t_max / simd::sqrt(simd::select(slips, f_t_len2, T(1.0))), T(1.0));
       f_t = scale * f_t;
     }
     const T inv_k_t = T(c.k_t > 0.0 ? 1.0 / c.k_t : 0.0);  // k_t = 0: no spring, nothing to store

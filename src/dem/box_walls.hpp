@@ -41,7 +41,8 @@ struct BoxWalls {
   }
   /// gap() for a full position: infinite over an opening (no wall there).
   double gap_at(unsigned wall, const double pos[3]) const {
-    if (!openings.empty() && open_at(wall, pos, 0.0)) return std::numeric_limits<double>::infinity();
+    if (!openings.empty() && open_at(wall, pos, 0.0))
+      return std::numeric_limits<double>::infinity();
     return gap(wall, pos[axis(wall)]);
   }
 };
