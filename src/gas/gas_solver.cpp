@@ -504,15 +504,7 @@ StepReport GasSolver::outer_iteration(double dt) {
     SevenPointSystem& sys = m_momentum[a];
     Field& u = m_f.velocity(a);
     // Normalised momentum residual before the solve (Fluent-style scaled residual).
-    const double r = sum_over_cells(m_grid, [&](const Cell&, std::size_t i) {
-      return std::abs(sys.b[i] + sys.a_e[i] * u[i + 1] + sys.a_w[i] * u[i - 1] +
-                      sys.a_n[i] * u[i + m_grid.stride(1)] + sys.a_s[i] * u[i - m_grid.stride(1)] +
-                      sys.a_t[i] * u[i + m_grid.stride(2)] + sys.a_b[i] * u[i - m_grid.stride(2)] -
-                      sys.a_p[i] * u[i]);
-    });
-    const double scale = sum_over_cells(
-        m_grid, [&](const Cell&, std::size_t i) { return std::abs(sys.a_p[i] * u[i]); });
-    res.momentum[a] = scale > 0.0 ? r / scale : 0.0;
+    res.momentum[a] = scaled_residual(m_grid, sys, u);
     solve_red_black_sor(m_grid, sys, u, m_settings.momentum_sor);
   }
   update_outlet_velocities();

@@ -59,7 +59,6 @@ void solve_k_epsilon(GasSolver& s, double dt, double& residual_k, double& residu
   // production tau_w dU/dy / rho (log law: dU/dy = u_tau / (kappa y)).
   Field production = make_field(g);
   Field wall_eps = make_field(g, -1.0);  // fixed epsilon of wall cells (-1: not a wall cell)
-  const std::size_t sx = g.stride(0), sy = g.stride(1), sz = g.stride(2);
   const double h[3] = {g.dx(), g.dy(), g.dz()};
   for_each_cell(g, [&](const Cell& cell, std::size_t i) {
     // Velocity at the centres of this cell and its neighbours.
@@ -178,17 +177,11 @@ void solve_k_epsilon(GasSolver& s, double dt, double& residual_k, double& residu
       sys.a_p[i] = a_relaxed;
       sys.b[i] = b + (a_relaxed - a_p) * phi[i];
     });
-    const double r = sum_over_cells(g, [&](const Cell&, std::size_t i) {
-      return std::abs(sys.b[i] + sys.a_e[i] * phi[i + sx] + sys.a_w[i] * phi[i - sx] +
-                      sys.a_n[i] * phi[i + sy] + sys.a_s[i] * phi[i - sy] +
-                      sys.a_t[i] * phi[i + sz] + sys.a_b[i] * phi[i - sz] - sys.a_p[i] * phi[i]);
-    });
-    const double scale = sum_over_cells(
-        g, [&](const Cell&, std::size_t i) { return std::abs(sys.a_p[i] * phi[i]); });
+    const double residual = scaled_residual(g, sys, phi);
     solve_red_black_sor(g, sys, phi, set.momentum_sor);
     const double floor = is_k ? kFloorK : kFloorEpsilon;
     for_each_cell(g, [&](const Cell&, std::size_t i) { phi[i] = std::max(phi[i], floor); });
-    return scale > 0.0 ? r / scale : 0.0;
+    return residual;
   };
   residual_k = transport(f.k, old.k, c.sigma_k, true);
   residual_epsilon = transport(f.epsilon, old.epsilon, c.sigma_eps, false);

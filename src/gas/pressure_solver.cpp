@@ -33,6 +33,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -259,6 +260,18 @@ void sor_iterate(const Grid& grid, const SevenPointSystem& system, Field& x, dou
 double residual_l1(const Grid& grid, const SevenPointSystem& system, const Field& x) {
   std::vector<double> per_row;
   return residual_with(RowSpace(grid), system, x.data(), per_row);
+}
+
+double scaled_residual(const Grid& grid, const SevenPointSystem& system, const Field& x) {
+  // The scale in the same fixed order: rows of i, then rows in (j, k) order, serially.
+  double scale = 0.0;
+  for (int k = 1; k <= grid.nz(); ++k)
+    for (int j = 1; j <= grid.ny(); ++j)
+      for (int i = 1; i <= grid.nx(); ++i) {
+        const std::size_t c = grid.index(i, j, k);
+        scale += std::abs(system.a_p[c] * x[c]);
+      }
+  return scale > 0.0 ? residual_l1(grid, system, x) / scale : 0.0;
 }
 
 SorResult solve_red_black_sor(const Grid& grid, const SevenPointSystem& system, Field& x,

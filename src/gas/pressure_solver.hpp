@@ -78,4 +78,8 @@ void sor_iterate(const Grid& grid, const SevenPointSystem& system, Field& x, dou
 /// The residual norm used above (L1 over interior cells, summed in a fixed order).
 double residual_l1(const Grid& grid, const SevenPointSystem& system, const Field& x);
 
+/// residual_l1 / sum |a_P x_P| (the scaled residual of SIMPLE's convergence test; 0 when the
+/// scale is 0).
+double scaled_residual(const Grid& grid, const SevenPointSystem& system, const Field& x);
+
 }  // namespace pollen::gas
