@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "src/cli/population_line.hpp"
 #include "src/coupling/coupled_case.hpp"
 #include "src/coupling/coupled_system.hpp"
 #include "src/dem/layer_generator.hpp"
@@ -55,10 +56,11 @@ void run_coupled_case(CaseFile& file, const std::filesystem::path& out, int thre
   generate_layer(c.dem.layer, particles);
   const std::size_t n0 = particles.size();
   const auto& g = c.gas.grid;
-  log.line(
-      "pollen run {}: CFD-DEM, {} particles (real particles, no coarse graining), gas {} x {} "
-      "x {} cells, {} threads",
-      file.name(), n0, g.nx(), g.ny(), g.nz(), threads);
+  const CoarseGrain& cg = c.dem.coarse_grain;
+  const std::uint64_t real0 = cg.real_count(n0);
+  log.line("pollen run {}: CFD-DEM, gas {} x {} x {} cells, {} threads", file.name(), g.nx(),
+           g.ny(), g.nz(), threads);
+  log.line("  {}", population_line(n0, cg, c.dem.real_diameter));
   log.line(
       "  dt = {:.4g} s (Tsuji bound, paper Eq. 6: {:.4g} s); {} DEM steps per gas step "
       "(dt_gas = {:.4g} s); t_end = {} s",
@@ -173,10 +175,10 @@ void run_coupled_case(CaseFile& file, const std::filesystem::path& out, int thre
                          "  \"dem_steps_per_gas_step\": {},\n  \"gas_steps_not_converged\": {},\n"
                          "  \"dem_seconds\": {:.6g},\n  \"coupling_seconds\": {:.6g},\n"
                          "  \"dt\": {:.6g},\n  \"dt_tsuji\": {:.6g},\n  \"threads\": {}\n}}\n",
-                         n0, n0, steps, sys.time(), wall, particle_steps / wall, r_out, per_outlet,
-                         sys.inside(), rss_after_steps, c.coupling.dem_steps_per_gas_step,
-                         unconverged, sys.dem_seconds(), sys.coupling_seconds(), c.dem.config.dt,
-                         c.dem.dt_tsuji, threads));
+                         n0, real0, steps, sys.time(), wall, particle_steps / wall, r_out,
+                         per_outlet, sys.inside(), rss_after_steps,
+                         c.coupling.dem_steps_per_gas_step, unconverged, sys.dem_seconds(),
+                         sys.coupling_seconds(), c.dem.config.dt, c.dem.dt_tsuji, threads));
   log.line("R_out = {:.3f} % after {} s; {} gas steps did not reach the tolerance; wrote {}", r_out,
            sys.time(), unconverged, out.string());
 }

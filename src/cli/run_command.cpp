@@ -13,6 +13,7 @@
 
 #include "src/cli/coupled_run_command.hpp"
 #include "src/cli/gas_run_command.hpp"
+#include "src/cli/population_line.hpp"
 #include "src/coupling/coupled_case.hpp"
 #include "src/gas/gas_case.hpp"
 #include "src/io/dem_case.hpp"
@@ -80,9 +81,10 @@ void run_case(const RunOptions& o) {
   generate_layer(c.layer, p);
   const std::size_t n0 = p.size();
   fmt::print(
-      "pollen run {}: {} particles, dt = {:.4g} s (Tsuji bound, paper Eq. 6: {:.4g} s), "
-      "t_end = {} s, {} threads\n",
-      o.case_path, n0, c.config.dt, c.dt_tsuji, c.t_end, threads);
+      "pollen run {}: {}\n  dt = {:.4g} s (Tsuji bound, paper Eq. 6: {:.4g} s), t_end = {} s, "
+      "{} threads\n",
+      o.case_path, population_line(n0, c.coarse_grain, c.real_diameter), c.config.dt, c.dt_tsuji,
+      c.t_end, threads);
   DemSystem dem(c.config, std::move(p));
   const auto steps = static_cast<std::uint64_t>(std::llround(c.t_end / c.config.dt));
   const bool tty = isatty(fileno(stdout));
@@ -124,8 +126,9 @@ void run_case(const RunOptions& o) {
           "  \"peak_rss_bytes\": {},\n  \"pair_contacts_final\": {},\n  \"mean_x_final\": {:.9g},\n"
           "  \"dt\": {:.6g},\n  \"dt_tsuji\": {:.6g},\n  \"threads\": {},\n  \"state_hash\": "
           "\"{:016x}\"\n}}\n",
-          n0, n0, steps, dem.time(), wall, double(n0) * double(steps) / wall, peak_rss_bytes(),
-          dem.pair_contacts(), mean_x, c.config.dt, c.dt_tsuji, threads, state_hash(q)));
+          n0, c.coarse_grain.real_count(n0), steps, dem.time(), wall,
+          double(n0) * double(steps) / wall, peak_rss_bytes(), dem.pair_contacts(), mean_x,
+          c.config.dt, c.dt_tsuji, threads, state_hash(q)));
   fmt::print("wrote {}/summary.json, particles_final.csv, case_resolved.toml\n", out.string());
 }
 }  // namespace

@@ -30,6 +30,7 @@ CoupledCase read_coupled_case(CaseFile& f) {
     if (p.kind == gas::PatchKind::outlet)
       c.dem.config.box.openings.push_back({static_cast<unsigned>(p.face), p.lo, p.hi});
   CouplingSettings& s = c.coupling;
+  s.coarse_grain = c.dem.coarse_grain;
   const std::string vf = f.string("coupling.void_fraction", "cell_counting");
   if (vf == "cell_counting") {
     s.void_fraction = VoidFractionMethod::cell_counting;
@@ -73,7 +74,7 @@ CoupledCase read_coupled_case(CaseFile& f) {
     }
     if (outlet_area > 0.0) u_ref = std::max(u_ref, q / outlet_area);
     const double h = std::min({c.gas.grid.dx(), c.gas.grid.dy(), c.gas.grid.dz()});
-    const double d = c.dem.layer.diameter;
+    const double d = c.dem.real_diameter;  // coarse graining keeps the real response time
     const double tau_p = c.dem.layer.density * d * d / (18.0 * c.gas.settings.viscosity);
     const double dt_gas = std::min(0.5 * h / u_ref, 0.1 * tau_p);
     s.dem_steps_per_gas_step = std::max(1, static_cast<int>(std::floor(dt_gas / c.dem.config.dt)));

@@ -2,10 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 
+#include "src/gas/cell_loops.hpp"
 #include "src/gas/probes.hpp"
 #include "src/util/parallel.hpp"
 
@@ -25,6 +28,7 @@ CoupledSystem::CoupledSystem(std::unique_ptr<DemSystem> dem, std::unique_ptr<gas
   // levels, so the first gas step sees no d(eps)/dt from their sudden appearance.
   m_deposit.void_fraction(m_gas->grid(), m_dem->particles(), m_settings.void_fraction,
                           m_void_fraction);
+  m_gas->set_void_fraction_ghosts(m_void_fraction);
   m_gas->initialise_void_fraction(m_void_fraction);
   for (const auto& p : m_gas->boundaries().patches) {
     if (p.kind != gas::PatchKind::outlet) continue;
@@ -63,72 +67,150 @@ void CoupledSystem::couple() {
   const gas::Grid& g = m_gas->grid();
   const double smallest =
       m_deposit.void_fraction(g, m_dem->particles(), m_settings.void_fraction, m_void_fraction);
+  m_gas->set_void_fraction_ghosts(m_void_fraction);
   if (smallest < m_settings.min_void_fraction)
     throw std::runtime_error(fmt::format(
         "coupling at t = {:.6g} s: void fraction {:.4f} in some gas cell is below "
         "coupling.min_void_fraction = {}; the drag laws do not hold there (a gas cell smaller "
         "than a few particles, or particles packed into a corner)",
         time(), smallest, m_settings.min_void_fraction));
-  // The fluid force uses the gas state at the start of the interval and the new void
-  // fraction; the gas keeps the old one until its step (for d(eps)/dt).
-  compute_fluid_forces();
-  m_deposit.interphase_force(g, m_dem->particles(), m_gas->fields().interphase_force);
+  // Drag coefficients from the gas state at the start of the interval and the new void
+  // fraction (the gas keeps the old one until its step, for d(eps)/dt); the gas step takes
+  // the drag implicitly; the particles' force then uses the gas velocity it ended with.
+  compute_drag_coefficients();
+  ParticleStore& p = m_dem->particles();
+  gas::GasFields& f = m_gas->fields();
+  m_deposit.drag_on_faces(g, p, p.ffx, stencil(), f.interphase_drag, f.interphase_force);
   const double dt_gas = m_settings.dem_steps_per_gas_step * m_dem->config().dt;
   m_last_gas = m_gas->step(dt_gas, &m_void_fraction);
+  compute_fluid_forces();
   m_dem->set_frame_acceleration([&] {
     const auto a = m_gas->settings().frame_acceleration.at(m_dem->time());
     return Vec3<double>{a[0], a[1], a[2]};
   }());
 }
 
-void CoupledSystem::compute_fluid_forces() {
+std::function<gas::SampleStencil(std::size_t, int)> CoupledSystem::stencil() const {
+  const ParticleStore& p = m_dem->particles();
   const gas::Grid& g = m_gas->grid();
+  const GasVelocityAtParticle method = m_settings.gas_velocity;
+  const gas::Field& eps = m_void_fraction;
+  return [&p, &g, &eps, method](std::size_t i, int axis) {
+    return gas_velocity_stencil(g, method, axis, {p.x[i], p.y[i], p.z[i]}, eps);
+  };
+}
+
+double CoupledSystem::void_fraction_at(std::size_t i) const {
+  const ParticleStore& p = m_dem->particles();
+  const gas::Grid& g = m_gas->grid();
+  const std::array<double, 3> x{p.x[i], p.y[i], p.z[i]};
+  if (m_settings.void_fraction == VoidFractionMethod::smoothed)
+    return gas::sample(g, m_void_fraction, -1, x);
+  const auto c = cell_of(g, x[0], x[1], x[2]);
+  return m_void_fraction[g.index(c[0], c[1], c[2])];
+}
+
+// c_i of F_i = c_i (u_g - v_i): beta V_p / (1 - eps) of Eq. 5 (drag.hpp), at the slip of the
+// start of the interval (Re in beta), stored as float in the fluid-force column x until
+// compute_fluid_forces() replaces it by the force (the DEM does not step in between).
+void CoupledSystem::compute_drag_coefficients() {
   const gas::GasFields& f = m_gas->fields();
   const double rho = m_gas->settings().density, mu = m_gas->settings().viscosity;
   ParticleStore& p = m_dem->particles();
-  const bool smoothed = m_settings.void_fraction == VoidFractionMethod::smoothed;
-  const bool cell_velocity = m_settings.gas_velocity == GasVelocityAtParticle::cell;
-  // grad p_m on the faces, for the optional pressure-gradient force -V_p grad p.
+  const CoarseGrain cg = m_settings.coarse_grain;
+  const auto seen = stencil();
+  parallel_for(tbb::blocked_range<std::size_t>(0, p.size(), 4096),
+               [&](const tbb::blocked_range<std::size_t>& r) {
+                 for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                   const double v[3] = {p.vx[i], p.vy[i], p.vz[i]};
+                   double speed2 = 0.0;
+                   for (int a = 0; a < 3; ++a) {
+                     const double slip = gas_velocity(seen(i, a), f.velocity(a)) - v[a];
+                     speed2 += slip * slip;
+                   }
+                   // A parcel feels the drag of the alpha^3 real particles it stands for,
+                   // each with the real diameter (Sakai & Koshizuka 2009; alpha = 1: one).
+                   const double d = 2.0 * static_cast<double>(p.radius[i]);
+                   p.ffx[i] =
+                       static_cast<float>(cg.parcel_fluid_force_factor() *
+                                          drag_coefficient_per_particle(
+                                              void_fraction_at(i), std::sqrt(speed2),
+                                              cg.real_diameter(d), rho, mu, m_settings.drag));
+                 }
+               });
+}
+
+// F_i = c_i (u_g - v_i) with the gas velocity after the step, through the same stencil the
+// deposit used (so sum_i F_i = -sum_f V (E_f - K_f u_f) exactly), plus the optional
+// pressure-gradient force -V_p grad p. That one is not deposited: the gas already feels its
+// reaction through -eps grad p (model A; the two add up to the mixture's -grad p).
+void CoupledSystem::compute_fluid_forces() {
+  const gas::Grid& g = m_gas->grid();
+  const gas::GasFields& f = m_gas->fields();
+  const double rho = m_gas->settings().density;
+  ParticleStore& p = m_dem->particles();
+  const auto seen = stencil();
+  // grad p_m on the faces, for the pressure-gradient force: on the interior faces from the
+  // pressures either side; on a boundary face from the balance of the half control volume
+  // between it and the cell centre, -eps_c grad p + 2 S_f = 0 with S_f = E_f - K_f u_f the
+  // drag on the gas there (its reaction is the boundary's pressure; the ghost pressure is
+  // only a boundary device); in the ghost columns beside the box (read by the tangential
+  // interpolation) that of the face next to them. With these, the gas's eps grad p and the
+  // particles' share add up to the mixture's grad p on every face, boundary faces included.
   std::array<gas::Field, 3> grad;
   const auto body = m_gas->body_acceleration();
   if (m_settings.pressure_gradient_force) {
     for (int a = 0; a < 3; ++a) {
       grad[a] = gas::make_field(g);
+      const int n = g.cells[a];
       const std::size_t s = g.stride(a);
-      for (std::size_t i = 0; i + s < grad[a].size(); ++i)
-        grad[a][i] = (f.p[i + s] - f.p[i]) / g.spacing(a);
+      const gas::Field& u = f.velocity(a);
+      auto boundary = [&](std::size_t face, std::size_t cell) {
+        const double source = f.interphase_force[a][face] - f.interphase_drag[a][face] * u[face];
+        return 2.0 * source / m_void_fraction[cell];
+      };
+      gas::for_each_cell(g, [&](const gas::Cell& c, std::size_t i) {
+        if (c[a] < n) grad[a][i] = (f.p[i + s] - f.p[i]) / g.spacing(a);
+        if (c[a] == 1) grad[a][i - s] = boundary(i - s, i);
+        if (c[a] == n) grad[a][i] = boundary(i, i);
+      });
+      for (int k = 0; k <= g.nz() + 1; ++k)
+        for (int j = 0; j <= g.ny() + 1; ++j)
+          for (int i = 0; i <= g.nx() + 1; ++i) {
+            gas::Cell at{i, j, k}, from{};
+            for (int b = 0; b < 3; ++b)
+              from[b] = std::clamp(at[b], b == a ? 0 : 1, b == a ? n : g.cells[b]);
+            if (from != at) grad[a][g.index(i, j, k)] = grad[a][g.index(from[0], from[1], from[2])];
+          }
     }
   }
   parallel_for(
       tbb::blocked_range<std::size_t>(0, p.size(), 4096),
       [&](const tbb::blocked_range<std::size_t>& r) {
         for (std::size_t i = r.begin(); i != r.end(); ++i) {
-          const std::array<double, 3> x{p.x[i], p.y[i], p.z[i]};
-          double eps;
-          if (smoothed) {
-            eps = gas::sample(g, m_void_fraction, -1, x);
-          } else {
-            const auto c = cell_of(g, x[0], x[1], x[2]);
-            eps = m_void_fraction[g.index(c[0], c[1], c[2])];
-          }
-          double u_g[3];
-          if (cell_velocity) {  // the cell's velocity: the mean of its two faces
-            const auto c = cell_of(g, x[0], x[1], x[2]);
-            const std::size_t at = g.index(c[0], c[1], c[2]);
-            for (int a = 0; a < 3; ++a)
-              u_g[a] = 0.5 * (f.velocity(a)[at] + f.velocity(a)[at - g.stride(a)]);
-          } else {
-            for (int a = 0; a < 3; ++a) u_g[a] = gas::sample(g, f.velocity(a), a, x);
-          }
-          const double slip[3] = {u_g[0] - p.vx[i], u_g[1] - p.vy[i], u_g[2] - p.vz[i]};
-          const double speed = std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
-          const double d = 2.0 * static_cast<double>(p.radius[i]);
-          const double c = drag_coefficient_per_particle(eps, speed, d, rho, mu, m_settings.drag);
-          double force[3] = {c * slip[0], c * slip[1], c * slip[2]};
-          if (m_settings.pressure_gradient_force) {
+          const double c = static_cast<double>(p.ffx[i]);
+          const double v[3] = {p.vx[i], p.vy[i], p.vz[i]};
+          double force[3];
+          for (int a = 0; a < 3; ++a)
+            force[a] = c * (gas_velocity(seen(i, a), f.velocity(a)) - v[a]);
+          if (m_settings.pressure_gradient_force) {  // the parcel's volume: alpha^3 real ones
+            const std::array<double, 3> x{p.x[i], p.y[i], p.z[i]};
+            const double d = 2.0 * static_cast<double>(p.radius[i]);
             const double volume = 3.141592653589793 / 6.0 * d * d * d;
-            for (int a = 0; a < 3; ++a)
-              force[a] -= volume * (gas::sample(g, grad[a], a, x) + rho * body[a]);
+            for (int a = 0; a < 3; ++a) {
+              // The cell's gradient: the plain mean of its two faces, the weights by which
+              // the gas's face void fraction counts the particle (so the gas's eps grad p
+              // and the particles' share add up to grad p face by face).
+              double gp;
+              if (m_settings.gas_velocity == GasVelocityAtParticle::cell) {
+                const auto cc = cell_of(g, x[0], x[1], x[2]);
+                const std::size_t at = g.index(cc[0], cc[1], cc[2]);
+                gp = 0.5 * (grad[a][at - g.stride(a)] + grad[a][at]);
+              } else {
+                gp = gas::sample(g, grad[a], a, x);
+              }
+              force[a] -= volume * (gp + rho * body[a]);
+            }
           }
           p.ffx[i] = static_cast<float>(force[0]);
           p.ffy[i] = static_cast<float>(force[1]);
@@ -210,13 +292,16 @@ std::array<double, 3> CoupledSystem::fluid_force_on_particles() const {
 }
 
 std::array<double, 3> CoupledSystem::interphase_force_on_gas() const {
-  const gas::Grid& g = m_gas->grid();
+  const gas::GasFields& f = m_gas->fields();
+  const double volume = m_gas->grid().cell_volume();
   std::array<double, 3> s{};
-  for (int a = 0; a < 3; ++a)
-    for (int k = 1; k <= g.nz(); ++k)
-      for (int j = 1; j <= g.ny(); ++j)
-        for (int i = 1; i <= g.nx(); ++i)
-          s[a] += m_gas->fields().interphase_force[a][g.index(i, j, k)] * g.cell_volume();
+  // Every face, boundary faces included (their share is held by the boundary's pressure);
+  // outside the stencils K and E are zero.
+  for (int a = 0; a < 3; ++a) {
+    const gas::Field& u = f.velocity(a);
+    for (std::size_t i = 0; i < u.size(); ++i)
+      s[a] += volume * (f.interphase_force[a][i] - f.interphase_drag[a][i] * u[i]);
+  }
   return s;
 }
 

@@ -2,32 +2,35 @@
 // The coupled CFD-DEM step (paper Eqs. 1-5): the DEM engine and the gas solver, exchanging
 // the void fraction and the interphase force both ways.
 //
-// Time coupling (explicit, first order; the scheme of CFDEMcoupling and of most unresolved
-// CFD-DEM codes): every `dem_steps_per_gas_step` DEM steps, at the start of the interval,
+// Time coupling (first order, drag semi-implicit in the gas, as CFDEMcoupling's Ksl
+// treatment): every `dem_steps_per_gas_step` DEM steps, at the start of the interval,
 //   1. the void fraction eps of every gas cell is deposited from the particles;
-//   2. the fluid force on every particle, F_i = beta V_p / (1 - eps) (u_g - v_i) (Eq. 5 in
-//      model A form, Ergun / Wen-Yu after Kawaguchi et al. 2000; u_g and eps interpolated to
-//      the particle), is computed and then held constant over the interval;
-//   3. the gas advances one step of dt_gas = n dt_dem with eps and the source -sum F_i / V
-//      of the particles in each cell (so the momentum exchange balances to round-off);
-//   4. the DEM advances n steps with F_i added to the contact forces.
+//   2. each particle's drag coefficient c_i = beta V_p / (1 - eps) (Eq. 5, model A form,
+//      Ergun / Wen-Yu after Kawaguchi et al. 2000) is evaluated at its slip velocity and
+//      deposited onto the gas faces through the stencil by which it sees the gas velocity:
+//      K_f = sum c_i w_if / V and E_f = sum c_i w_if v_i / V (particle_deposit.hpp);
+//   3. the gas advances one step of dt_gas = n dt_dem with eps and the source E_f - K_f u_f,
+//      implicit in u: stable even where the gas's response time rho eps / K (12 us in a
+//      fluidised bed of the paper's particles) is far below dt_gas;
+//   4. the force F_i = c_i (u_g - v_i), with u_g after the gas step, plus optionally
+//      -V_p grad p, is held constant over the next n DEM steps.
+// The drag the particles get and the source the gas got are the same linear map and its
+// transpose: their totals are equal and opposite (to the float rounding of the stored F_i).
 // Both phases feel the same uniform body force of the accelerated frame.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "kernels/coupling/drag.hpp"
+#include "src/coupling/gas_velocity_stencil.hpp"
 #include "src/coupling/particle_deposit.hpp"
+#include "src/dem/coarse_grain.hpp"
 #include "src/dem/dem_system.hpp"
 #include "src/gas/gas_solver.hpp"
 
 namespace pollen::coupling {
-
-enum class GasVelocityAtParticle {
-  cell,          // the velocity of the particle's cell, u_i of paper Eq. 5 (the default)
-  interpolated,  // trilinear from the staggered faces (goes to zero towards a wall)
-};
 
 struct CouplingSettings {
   VoidFractionMethod void_fraction = VoidFractionMethod::cell_counting;
@@ -36,6 +39,7 @@ struct CouplingSettings {
   bool pressure_gradient_force = false;  // add -V_p grad p (buoyancy included) on particles
   int dem_steps_per_gas_step = 100;
   double min_void_fraction = 0.2;  // below: an error (the drag laws are not valid there)
+  CoarseGrain coarse_grain;        // parcels: drag of alpha^3 real particles (coarse_grain.hpp)
 };
 
 /// Counts of particles that left through each outlet patch.
@@ -71,7 +75,9 @@ class CoupledSystem {
   const gas::StepReport& last_gas_step() const { return m_last_gas; }
 
   /// Momentum given to the particles by the fluid in the last coupling (sum of F_i) and
-  /// momentum given to the gas (sum over cells of source x V) [N]; equal and opposite.
+  /// momentum given to the gas (sum over faces of (E_f - K_f u_f) V) [N]; equal and
+  /// opposite (without the optional pressure-gradient force, whose reaction is in the gas's
+  /// -eps grad p).
   std::array<double, 3> fluid_force_on_particles() const;
   std::array<double, 3> interphase_force_on_gas() const;
 
@@ -91,7 +97,11 @@ class CoupledSystem {
   void check_particle_count(bool positions) const;
 
  private:
+  void compute_drag_coefficients();
   void compute_fluid_forces();
+  /// The faces and weights through which particle i sees gas velocity component `axis`.
+  std::function<gas::SampleStencil(std::size_t, int)> stencil() const;
+  double void_fraction_at(std::size_t i) const;
   void remove_particles_through_outlets();
 
   std::unique_ptr<DemSystem> m_dem;

@@ -3,37 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "src/util/parallel.hpp"
-
 namespace pollen::coupling {
 
 namespace {
 constexpr double kPi = 3.141592653589793;
-
-// Runs body(chunk, begin, end) for the fixed chunks of [0, n) in parallel.
-template <class Body>
-void for_each_chunk(std::size_t n, const Body& body) {
-  const std::size_t per = (n + ParticleDeposit::kChunks - 1) / ParticleDeposit::kChunks;
-  parallel_for(tbb::blocked_range<std::size_t>(0, ParticleDeposit::kChunks, 1),
-               [&](const tbb::blocked_range<std::size_t>& r) {
-                 for (std::size_t c = r.begin(); c != r.end(); ++c)
-                   body(c, std::min(n, c * per), std::min(n, (c + 1) * per));
-               });
-}
-
-// Sums the chunk copies into out, cell by cell in chunk order (components strided by cells).
-void reduce_chunks(const std::vector<double>& sums, std::size_t cells, std::size_t components,
-                   std::size_t component, gas::Field& out) {
-  parallel_for(tbb::blocked_range<std::size_t>(0, cells, 4096),
-               [&](const tbb::blocked_range<std::size_t>& r) {
-                 for (std::size_t i = r.begin(); i != r.end(); ++i) {
-                   double s = 0.0;
-                   for (std::size_t c = 0; c < ParticleDeposit::kChunks; ++c)
-                     s += sums[(c * components + component) * cells + i];
-                   out[i] = s;
-                 }
-               });
-}
 
 void copy_ghosts_from_interior(const gas::Grid& g, gas::Field& f) {
   for (int k = 0; k <= g.nz() + 1; ++k)
@@ -105,28 +78,19 @@ double ParticleDeposit::void_fraction(const gas::Grid& g, const ParticleStore& p
   return smallest;
 }
 
-void ParticleDeposit::interphase_force(const gas::Grid& g, const ParticleStore& p,
-                                       std::array<gas::Field, 3>& force_on_gas) {
-  const std::size_t cells = g.padded_size();
-  m_chunk_sums.assign(kChunks * 3 * cells, 0.0);
-  for_each_chunk(p.size(), [&](std::size_t chunk, std::size_t begin, std::size_t end) {
-    double* sx = m_chunk_sums.data() + (chunk * 3 + 0) * cells;
-    double* sy = m_chunk_sums.data() + (chunk * 3 + 1) * cells;
-    double* sz = m_chunk_sums.data() + (chunk * 3 + 2) * cells;
-    for (std::size_t i = begin; i < end; ++i) {
-      const auto c = cell_of(g, p.x[i], p.y[i], p.z[i]);
-      const std::size_t at = g.index(c[0], c[1], c[2]);
-      sx[at] -= static_cast<double>(p.ffx[i]);
-      sy[at] -= static_cast<double>(p.ffy[i]);
-      sz[at] -= static_cast<double>(p.ffz[i]);
-    }
-  });
-  const double inv_volume = 1.0 / g.cell_volume();
-  for (std::size_t a = 0; a < 3; ++a) {
-    reduce_chunks(m_chunk_sums, cells, 3, a, force_on_gas[a]);
-    for (double& v : force_on_gas[a]) v *= inv_volume;
-    copy_ghosts_from_interior(g, force_on_gas[a]);
-  }
+// Sums the chunk copies into out, cell by cell in chunk order (components strided by cells).
+void ParticleDeposit::reduce_chunks(const std::vector<double>& sums, std::size_t cells,
+                                    std::size_t components, std::size_t component,
+                                    gas::Field& out) {
+  parallel_for(tbb::blocked_range<std::size_t>(0, cells, 4096),
+               [&](const tbb::blocked_range<std::size_t>& r) {
+                 for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                   double s = 0.0;
+                   for (std::size_t c = 0; c < kChunks; ++c)
+                     s += sums[(c * components + component) * cells + i];
+                   out[i] = s;
+                 }
+               });
 }
 
 }  // namespace pollen::coupling

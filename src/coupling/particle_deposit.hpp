@@ -9,6 +9,7 @@
 
 #include "src/gas/grid.hpp"
 #include "src/particles/particle_store.hpp"
+#include "src/util/parallel.hpp"
 
 namespace pollen::coupling {
 
@@ -29,13 +30,68 @@ class ParticleDeposit {
   double void_fraction(const gas::Grid& g, const ParticleStore& p, VoidFractionMethod method,
                        gas::Field& eps);
 
-  /// Force per unit volume on the gas in each cell, -sum of the fluid force on the particles
-  /// whose centre is in the cell (cell counting, so the sum balances exactly) [N/m^3].
-  void interphase_force(const gas::Grid& g, const ParticleStore& p,
-                        std::array<gas::Field, 3>& force_on_gas);
+  /// Semi-implicit drag on the gas faces. Particle i feels F_i = c_i (u_g(x_i) - v_i) with
+  /// u_g(x_i) = sum_f w_if u_f over the faces of its stencil (`stencil(i, axis)`). Each face
+  /// gets, per unit volume,
+  ///   K_f = sum_i c_i w_if / V  [kg/(m^3 s)],   E_f = sum_i c_i (w_if / W_i) v_i / V  [N/m^3]
+  /// with W_i = sum_f w_if, and the gas feels E_f - K_f u_f (K_f lumped onto the diagonal).
+  /// Summed over the faces, V (E_f - K_f u_f) = -sum_i F_i exactly: the exchange balances
+  /// for any gas velocity.
+  /// `c` is the drag coefficient per particle [kg/s]; K and E are staggered like u, v, w.
+  template <class Stencil>
+  void drag_on_faces(const gas::Grid& g, const ParticleStore& p, const Column<float>& c,
+                     const Stencil& stencil, std::array<gas::Field, 3>& K,
+                     std::array<gas::Field, 3>& E);
 
  private:
-  std::vector<double> m_chunk_sums;  // kChunks x (padded cells) x components
+  template <class Body>
+  static void for_each_chunk(std::size_t n, const Body& body);
+  static void reduce_chunks(const std::vector<double>& sums, std::size_t cells,
+                            std::size_t components, std::size_t component, gas::Field& out);
+
+  std::vector<double> m_chunk_sums;  // kChunks x components x (padded cells)
 };
+
+// Runs body(chunk, begin, end) for the fixed chunks of [0, n) in parallel.
+template <class Body>
+void ParticleDeposit::for_each_chunk(std::size_t n, const Body& body) {
+  const std::size_t per = (n + kChunks - 1) / kChunks;
+  parallel_for(tbb::blocked_range<std::size_t>(0, kChunks, 1),
+               [&](const tbb::blocked_range<std::size_t>& r) {
+                 for (std::size_t c = r.begin(); c != r.end(); ++c)
+                   body(c, std::min(n, c * per), std::min(n, (c + 1) * per));
+               });
+}
+
+template <class Stencil>
+void ParticleDeposit::drag_on_faces(const gas::Grid& g, const ParticleStore& p,
+                                    const Column<float>& c, const Stencil& stencil,
+                                    std::array<gas::Field, 3>& K, std::array<gas::Field, 3>& E) {
+  const std::size_t cells = g.padded_size();
+  m_chunk_sums.assign(kChunks * 6 * cells, 0.0);
+  const double inv_volume = 1.0 / g.cell_volume();
+  for_each_chunk(p.size(), [&](std::size_t chunk, std::size_t begin, std::size_t end) {
+    double* sums = m_chunk_sums.data() + chunk * 6 * cells;
+    const double* v[3] = {p.vx.data(), p.vy.data(), p.vz.data()};
+    for (std::size_t i = begin; i < end; ++i) {
+      const double ci = static_cast<double>(c[i]) * inv_volume;
+      for (int a = 0; a < 3; ++a) {
+        const auto st = stencil(i, a);
+        double* k = sums + a * cells;
+        double* e = sums + (3 + a) * cells;
+        double total = 0.0;
+        for (int n = 0; n < st.points; ++n) total += st.weight[n];
+        for (int n = 0; n < st.points; ++n) {
+          k[st.index[n]] += ci * st.weight[n];
+          e[st.index[n]] += ci * (st.weight[n] / total) * v[a][i];
+        }
+      }
+    }
+  });
+  for (std::size_t a = 0; a < 3; ++a) {
+    reduce_chunks(m_chunk_sums, cells, 6, a, K[a]);
+    reduce_chunks(m_chunk_sums, cells, 6, 3 + a, E[a]);
+  }
+}
 
 }  // namespace pollen::coupling

@@ -8,13 +8,17 @@
 namespace pollen::gas {
 
 struct GasFields {
-  Field u, v, w;                          // velocity components on x-, y- and z-faces [m/s]
-  Field p;                                // pressure [Pa], cell-centred
-  Field k;                                // turbulent kinetic energy [m^2/s^2]
-  Field epsilon;                          // its dissipation rate [m^2/s^3]
-  Field nu_t;                             // eddy (kinematic) viscosity mu_e / rho [m^2/s]
-  Field void_fraction;                    // eps_g, 1 where there are no particles
-  std::array<Field, 3> interphase_force;  // momentum source per unit volume, cell-centred [N/m^3]
+  Field u, v, w;        // velocity components on x-, y- and z-faces [m/s]
+  Field p;              // pressure [Pa], cell-centred
+  Field k;              // turbulent kinetic energy [m^2/s^2]
+  Field epsilon;        // its dissipation rate [m^2/s^3]
+  Field nu_t;           // eddy (kinematic) viscosity mu_e / rho [m^2/s]
+  Field void_fraction;  // eps_g, 1 where there are no particles
+  // Interphase momentum source on the velocity faces (staggered like u, v, w), semi-implicit:
+  // the gas feels interphase_force - interphase_drag * u per unit volume (coupling: E_f and
+  // K_f of particle_deposit.hpp). Zero without particles.
+  std::array<Field, 3> interphase_force;  // explicit part [N/m^3]
+  std::array<Field, 3> interphase_drag;   // implicit coefficient K_f [kg/(m^3 s)]
 
   explicit GasFields(const Grid& g)
       : u(make_field(g)),
@@ -25,7 +29,8 @@ struct GasFields {
         epsilon(make_field(g)),
         nu_t(make_field(g)),
         void_fraction(make_field(g, 1.0)),
-        interphase_force{make_field(g), make_field(g), make_field(g)} {}
+        interphase_force{make_field(g), make_field(g), make_field(g)},
+        interphase_drag{make_field(g), make_field(g), make_field(g)} {}
 
   Field& velocity(int axis) { return axis == 0 ? u : axis == 1 ? v : w; }
   const Field& velocity(int axis) const { return axis == 0 ? u : axis == 1 ? v : w; }

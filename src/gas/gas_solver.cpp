@@ -148,8 +148,28 @@ void GasSolver::update_ghosts() {
             m_f.epsilon[gi] = m_f.epsilon[ii];
           }
           m_f.nu_t[gi] = m_f.nu_t[ii];
-          m_f.void_fraction[gi] = m_f.void_fraction[ii];
-          for (int a = 0; a < 3; ++a) m_f.interphase_force[a][gi] = m_f.interphase_force[a][ii];
+        }
+    }
+  }
+  set_void_fraction_ghosts(m_f.void_fraction);
+}
+
+void GasSolver::set_void_fraction_ghosts(Field& eps) const {
+  const Grid& g = m_grid;
+  for (int d = 0; d < 3; ++d) {
+    const auto t = tangential_axes(min_face(d));
+    for (int side = 0; side < 2; ++side) {
+      const auto& o = m_bc.openings[static_cast<int>(side == 0 ? min_face(d) : max_face(d))];
+      for (int ib = 0; ib < g.cells[t[1]]; ++ib)
+        for (int ia = 0; ia < g.cells[t[0]]; ++ia) {
+          Cell cg{}, ci{};
+          cg[d] = side == 0 ? 0 : g.cells[d] + 1;
+          ci[d] = side == 0 ? 1 : g.cells[d];
+          cg[t[0]] = ci[t[0]] = ia + 1;
+          cg[t[1]] = ci[t[1]] = ib + 1;
+          const double inner = eps[g.index(ci[0], ci[1], ci[2])];
+          const double f_in = o.inlet_fraction[o.at(ia, ib)];
+          eps[g.index(cg[0], cg[1], cg[2])] = inner + f_in * 2.0 * (1.0 - inner);
         }
     }
   }
@@ -269,6 +289,7 @@ void GasSolver::assemble_momentum(int a, double dt) {
   const Field& nut = m_f.nu_t;
   const Field& p = m_f.p;
   const Field& src = m_f.interphase_force[a];
+  const Field& drag = m_f.interphase_drag[a];
   const bool turbulent = set.turbulence == TurbulenceModel::k_epsilon;
   const double alpha = set.relax_velocity;
   const double gamma = set.central_blend;
@@ -358,7 +379,12 @@ void GasSolver::assemble_momentum(int a, double dt) {
     }
     a_p += a_time;
     b += eps_f * (vol / g.spacing(a)) * (p[i] - p[i + sa]);  // -eps grad p
-    b += vol * 0.5 * (src[i] + src[i + sa]);                 // interphase force on the gas
+    // Interphase force on the gas, implicit in u (stable for any gas step, however short the
+    // gas's own drag response time rho eps / K). The share on a boundary face (the half
+    // control volume against a wall or inlet) is held by the boundary's pressure, as the
+    // floor holds a bed: nothing of it reaches the interior faces.
+    b += vol * src[i];
+    a_p += vol * drag[i];
     // Under-relaxation (Patankar 1980, Sec. 4.6).
     const double a_relaxed = a_p / alpha;
     sys.a_p[i] = a_relaxed;

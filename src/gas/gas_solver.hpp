@@ -58,6 +58,12 @@ class GasSolver {
   /// particles that are there from the start.
   void initialise_void_fraction(const Field& void_fraction);
 
+  /// Ghost void fractions: equal to the interior (walls, outlets) except on inlets, where
+  /// the face value is 1: the gas arriving carries no particles, so an inlet's speed is the
+  /// superficial velocity whatever the particles next to it. Applied to the gas's own eps by
+  /// every ghost update; the coupling applies it to the eps it deposits.
+  void set_void_fraction_ghosts(Field& eps) const;
+
   /// `void_fraction`, if given, becomes eps at the new time level (the old one stays for
   /// the d(eps)/dt term).
   StepReport step(double dt, const Field* void_fraction = nullptr);

@@ -45,8 +45,7 @@ std::vector<ProbeLine> read_probes(CaseFile& f, const Grid& grid) {
   return lines;
 }
 
-double sample(const Grid& grid, const Field& field, int staggered_axis,
-              std::array<double, 3> point) {
+SampleStencil sample_stencil(const Grid& grid, int staggered_axis, std::array<double, 3> point) {
   std::array<int, 3> i0{};
   std::array<double, 3> t{};
   for (int a = 0; a < 3; ++a) {
@@ -56,8 +55,6 @@ double sample(const Grid& grid, const Field& field, int staggered_axis,
     // [0, n + 1] (ghosts included); staggered: x = i h over [0, n].
     const bool staggered = a == staggered_axis;
     const double s_max = staggered ? n : n + 1;
-    // A NaN point has no cell (and floor(NaN) to int is undefined): NaN out.
-    if (std::isnan(point[a])) return std::numeric_limits<double>::quiet_NaN();
     // Clamp into the box first: outside it the wall value holds, whereas the ghost value at
     // -h/2 is only an interpolation device. Then into the lattice, against round-off.
     const double x = std::clamp(point[a], 0.0, grid.size[a]);
@@ -67,12 +64,23 @@ double sample(const Grid& grid, const Field& field, int staggered_axis,
     i0[a] = lo;
     t[a] = s - lo;
   }
-  double value = 0.0;
+  SampleStencil st;
   for (int c = 0; c < 8; ++c) {
     const int di = c & 1, dj = (c >> 1) & 1, dk = (c >> 2) & 1;
-    const double w = (di ? t[0] : 1.0 - t[0]) * (dj ? t[1] : 1.0 - t[1]) * (dk ? t[2] : 1.0 - t[2]);
-    value += w * field[grid.index(i0[0] + di, i0[1] + dj, i0[2] + dk)];
+    st.weight[c] = (di ? t[0] : 1.0 - t[0]) * (dj ? t[1] : 1.0 - t[1]) * (dk ? t[2] : 1.0 - t[2]);
+    st.index[c] = grid.index(i0[0] + di, i0[1] + dj, i0[2] + dk);
   }
+  return st;
+}
+
+double sample(const Grid& grid, const Field& field, int staggered_axis,
+              std::array<double, 3> point) {
+  // A NaN point has no cell (and floor(NaN) to int is undefined): NaN out.
+  for (double x : point)
+    if (std::isnan(x)) return std::numeric_limits<double>::quiet_NaN();
+  const SampleStencil st = sample_stencil(grid, staggered_axis, point);
+  double value = 0.0;
+  for (int c = 0; c < st.points; ++c) value += st.weight[c] * field[st.index[c]];
   return value;
 }
 

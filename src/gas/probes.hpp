@@ -37,6 +37,16 @@ std::vector<ProbeLine> read_probes(CaseFile& f, const Grid& grid);
 double sample(const Grid& grid, const Field& field, int staggered_axis,
               std::array<double, 3> point);
 
+/// The 8 lattice points and trilinear weights (summing to 1) that sample() combines: the
+/// coupling deposits particle drag with exactly these weights, so that what a particle sees
+/// and what the gas feels are the same linear map.
+struct SampleStencil {
+  int points = 8;  // entries in use (other users may fill fewer)
+  std::array<std::size_t, 8> index{};
+  std::array<double, 8> weight{};
+};
+SampleStencil sample_stencil(const Grid& grid, int staggered_axis, std::array<double, 3> point);
+
 /// Writes dir/probe_NAME.csv: header x,y,z,u,v,w,p,k,epsilon and one row per point, values in
 /// shortest round-trip form (full precision). Written to a .tmp file and renamed, so a crash
 /// never leaves half a file under the final name.

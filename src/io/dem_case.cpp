@@ -17,8 +17,13 @@ DemCase read_dem_case(CaseFile& f) {
   c.config.box.lo = lo;
   c.config.box.hi = hi;
 
-  const double d = f.number("particles.diameter", std::nullopt, 1e-9, 1.0);
+  c.real_diameter = f.number("particles.diameter", std::nullopt, 1e-9, 1.0);
   const double rho = f.number("particles.density", std::nullopt, 1e-3, 1e6);
+  // Coarse graining (Sakai & Koshizuka 2009): 1 = real particles. Everything below is the
+  // parcels' value; the case file gives the real particle's.
+  c.coarse_grain.alpha = f.number("particles.coarse_grain", 1.0, 1.0, 100.0);
+  const CoarseGrain& cg = c.coarse_grain;
+  const double d = cg.parcel_diameter(c.real_diameter);
   c.layer.diameter = d;
   c.layer.density = rho;
   c.layer.lo = f.vec3("particles.layer.lo", lo);
@@ -33,8 +38,9 @@ DemCase read_dem_case(CaseFile& f) {
   }
 
   auto& k = c.config.contact;
-  k.k_n = f.number("contact.k_n", std::nullopt, 1e-12, 1e12);
-  k.k_t = f.number("contact.k_t", k.k_n, 0.0, 1e12);
+  const double k_n = f.number("contact.k_n", std::nullopt, 1e-12, 1e12);
+  k.k_n = cg.parcel_stiffness(k_n);
+  k.k_t = cg.parcel_stiffness(f.number("contact.k_t", k_n, 0.0, 1e12));
   k.restitution = f.number("contact.restitution", std::nullopt, 1e-6, 1.0);
   k.friction = f.number("contact.friction", std::nullopt, 0.0, 10.0);
   k.tangential_damping = f.number("contact.tangential_damping", 1.0, 0.0, 10.0);
@@ -45,16 +51,21 @@ DemCase read_dem_case(CaseFile& f) {
   c.config.gravity = {g[0], g[1], g[2]};
   c.config.frame_acceleration = {a[0], a[1], a[2]};
 
-  c.config.dt = f.number("time.dt", std::nullopt, 1e-15, 1.0);
+  c.real_dt = f.number("time.dt", std::nullopt, 1e-15, 1.0);
+  c.config.dt = cg.parcel_time_step(c.real_dt);
   c.t_end = f.number("time.t_end", std::nullopt, 0.0, 1e6);
+  // The skin is a length of the simulated (parcel) geometry: a quarter of its diameter.
   c.config.skin = f.number("dem.skin", 0.25 * d, 0.0, 10.0 * d);
   c.max_dt_over_tsuji = f.number("dem.max_dt_over_tsuji", 1.0, 1e-6, 100.0);
   c.dt_tsuji = tsuji_time_step(sphere_mass(d, rho), k.k_n);
   if (c.config.dt > c.max_dt_over_tsuji * c.dt_tsuji) {
     f.fail("time.dt",
-           fmt::format("{:.4g} s exceeds {} x the Tsuji bound (paper Eq. 6) {:.4g} s; raise "
+           fmt::format("{:.4g} s exceeds {} x the Tsuji bound (paper Eq. 6) {:.4g} s{}; raise "
                        "dem.max_dt_over_tsuji to allow it",
-                       c.config.dt, c.max_dt_over_tsuji, c.dt_tsuji));
+                       c.real_dt, c.max_dt_over_tsuji, c.dt_tsuji / cg.alpha,
+                       cg.alpha == 1.0 ? ""
+                                       : " (both for real particles; the parcels' are "
+                                         "particles.coarse_grain times larger)"));
   }
   return c;
 }

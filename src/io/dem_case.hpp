@@ -2,17 +2,23 @@
 // Reading a DEM case (particles in the walled box, no gas) from a case file.
 #include <string>
 
+#include "src/dem/coarse_grain.hpp"
 #include "src/dem/dem_system.hpp"
 #include "src/dem/layer_generator.hpp"
 #include "src/io/case_file.hpp"
 
 namespace pollen {
 
+// With coarse graining, `config` and `layer` hold the parcels' values (diameter, stiffness,
+// time step scaled by src/dem/coarse_grain.hpp); the case file's real values stay here too.
 struct DemCase {
   DemConfig config;
   LayerSpec layer;
-  double t_end = 0.0;     // [s]
-  double dt_tsuji = 0.0;  // paper Eq. 6 for the particle [s]
+  CoarseGrain coarse_grain;
+  double real_diameter = 0.0;  // [m]
+  double real_dt = 0.0;        // time.dt of the case file, for real particles [s]
+  double t_end = 0.0;          // [s]
+  double dt_tsuji = 0.0;       // paper Eq. 6 for the simulated (parcel) particle [s]
   double max_dt_over_tsuji = 1.0;
   std::string description;
 };

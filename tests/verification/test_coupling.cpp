@@ -72,8 +72,11 @@ TEST(CouplingSettling, SingleParticleReachesSchillerNaumannTerminalVelocity) {
   EXPECT_NEAR(v, 0.121941, 0.01 * 0.121941);
 }
 
-// Equal and opposite to round-off: sum of F_i against -sum over cells of source x V_cell,
-// relative to the total drag, for a cloud of 2,000 particles falling through still air.
+// Equal and opposite to round-off: sum of F_i against the momentum the gas got, the sum over
+// the faces of (E_f - K_f u_f) V, for a cloud of 2,000 particles falling through still air.
+// The drag is one linear map evaluated twice (particle_deposit.hpp), so the only difference
+// is the rounding of each F_i to the float it is stored as: at most 2^-24 of each |F_i|, so
+// the tolerance per axis is 2^-24 sum |F_i| (a bound, not a fit).
 TEST(CouplingMomentum, ExchangeBalancesToRoundOff) {
   ParticleStore p;
   const double mass = kRhoP * 3.141592653589793 / 6.0 * kD * kD * kD;
@@ -89,11 +92,16 @@ TEST(CouplingMomentum, ExchangeBalancesToRoundOff) {
   sys.couple();
   const auto on_particles = sys.fluid_force_on_particles();
   const auto on_gas = sys.interphase_force_on_gas();
-  const double scale = std::abs(on_particles[2]);
-  ASSERT_GT(scale, 0.0);
+  const ParticleStore& q = sys.dem().particles();
+  const float* f[3] = {q.ffx.data(), q.ffy.data(), q.ffz.data()};
+  ASSERT_GT(std::abs(on_particles[2]), 0.0);
   for (int a = 0; a < 3; ++a) {
-    std::printf("axis %d: on particles %.17g N, on gas %.17g N\n", a, on_particles[a], on_gas[a]);
-    EXPECT_NEAR(on_particles[a] + on_gas[a], 0.0, 1e-12 * scale) << "axis " << a;
+    double magnitude = 0.0;
+    for (std::size_t i = 0; i < q.size(); ++i) magnitude += std::abs(double(f[a][i]));
+    const double bound = std::ldexp(magnitude, -24);
+    std::printf("axis %d: on particles %.17g N, on gas %.17g N, difference %.3g (bound %.3g)\n", a,
+                on_particles[a], on_gas[a], on_particles[a] + on_gas[a], bound);
+    EXPECT_LE(std::abs(on_particles[a] + on_gas[a]), bound) << "axis " << a;
   }
 }
 

@@ -1,0 +1,48 @@
+#pragma once
+// How a particle sees the gas velocity: a fixed linear combination of face velocities. The
+// same weights carry the particle's drag back to those faces (particle_deposit.hpp), so the
+// force on the particles and the source in the gas are one linear map and its transpose:
+// their totals are equal and opposite whatever the weights.
+#include "src/coupling/particle_deposit.hpp"
+#include "src/gas/grid.hpp"
+#include "src/gas/probes.hpp"
+
+namespace pollen::coupling {
+
+enum class GasVelocityAtParticle {
+  cell,          // the velocity of the particle's cell, u_i of paper Eq. 5 (the default)
+  interpolated,  // trilinear from the staggered faces (goes to zero towards a wall)
+};
+
+/// Faces and weights of component `axis` of the gas velocity seen at `x`; `eps` is the void
+/// fraction with the gas's ghost rule (GasSolver::set_void_fraction_ghosts).
+///   cell:          the interstitial velocity of the particle's cell from the superficial
+///                  velocities eps_f u_f of its two faces, (eps_lo u_lo + eps_hi u_hi) /
+///                  (2 eps_c), eps_f the face means the gas solver uses. Where eps is
+///                  uniform this is the plain mean of the two faces; at a jump in eps (a
+///                  bed's surface, a bed on an inlet) it keeps the flux the cell passes,
+///                  whereas the plain mean mixes interstitial speeds of two packings.
+///   interpolated:  trilinear in the face velocities (weights summing to 1).
+inline gas::SampleStencil gas_velocity_stencil(const gas::Grid& g, GasVelocityAtParticle method,
+                                               int axis, const std::array<double, 3>& x,
+                                               const gas::Field& eps) {
+  if (method == GasVelocityAtParticle::interpolated) return gas::sample_stencil(g, axis, x);
+  const auto c = cell_of(g, x[0], x[1], x[2]);
+  const std::size_t at = g.index(c[0], c[1], c[2]), s = g.stride(axis);
+  const double eps_c = eps[at];
+  gas::SampleStencil st;
+  st.points = 2;
+  st.index[0] = at - s;
+  st.index[1] = at;
+  st.weight[0] = 0.5 * (eps[at - s] + eps_c) / (2.0 * eps_c);
+  st.weight[1] = 0.5 * (eps_c + eps[at + s]) / (2.0 * eps_c);
+  return st;
+}
+
+inline double gas_velocity(const gas::SampleStencil& st, const gas::Field& component) {
+  double u = 0.0;
+  for (int n = 0; n < st.points; ++n) u += st.weight[n] * component[st.index[n]];
+  return u;
+}
+
+}  // namespace pollen::coupling
