@@ -41,6 +41,7 @@ pollen_test(test_gas_verification LABEL gas SOURCES
 pollen_test(test_coupling_drag LABEL coupling SOURCES unit/test_drag.cpp)
 pollen_test(test_coupling LABEL coupling SOURCES verification/test_coupling.cpp
   verification/test_coupled_cases.cpp
-  verification/test_packed_bed.cpp)
+  verification/test_packed_bed.cpp
+  verification/test_coarse_grain.cpp)
 # The fluidised beds (about 1e8 particle-steps) alone: the sanitizer presets leave them out.
 pollen_test(test_coupling_long LABEL coupling SOURCES verification/test_fluidised_bed.cpp)
