@@ -25,6 +25,7 @@ add_library(pollen_core STATIC
   coupling/coupled_case.cpp
   util/state_hash.cpp
   util/peak_rss.cpp
+  measure/laser_absorbance.cpp
 )
 target_link_libraries(pollen_core
   PUBLIC pollen_kernels TBB::tbb tomlplusplus::tomlplusplus
