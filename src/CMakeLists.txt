@@ -26,10 +26,14 @@ add_library(pollen_core STATIC
   util/state_hash.cpp
   util/peak_rss.cpp
   measure/laser_absorbance.cpp
+  measure/piv_projection.cpp
+  measure/piv_image.cpp
+  measure/piv_correlation.cpp
+  measure/piv_comparison.cpp
 )
 target_link_libraries(pollen_core
   PUBLIC pollen_kernels TBB::tbb tomlplusplus::tomlplusplus
-  PRIVATE fmt::fmt)
+  PRIVATE fmt::fmt Eigen3::Eigen)  # Eigen: the FFT of measure/piv_correlation.cpp only
 target_compile_options(pollen_core PRIVATE -Wall -Wextra)
 
 add_executable(pollen
