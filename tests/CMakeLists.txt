@@ -30,6 +30,7 @@ pollen_test(test_dem_verification LABEL dem SOURCES
 # test presets leave their suites (EnergyConservation, Settling) out by name.
 pollen_test(test_dem_long LABEL dem SOURCES verification/test_energy_and_settling.cpp)
 pollen_test(test_case_file LABEL io SOURCES unit/test_case_file.cpp)
+pollen_test(test_measure LABEL io SOURCES verification/test_measure.cpp)
 pollen_test(test_gas_boundaries LABEL gas SOURCES unit/test_gas_boundaries.cpp)
 pollen_test(test_gas_sor LABEL gas SOURCES unit/test_red_black_sor.cpp)
 pollen_test(test_gas_verification LABEL gas SOURCES
