@@ -7,7 +7,7 @@ pollen=build/release/pollen
 "$pollen" run cases/demo.toml --out runs/demo_case2 "$@"
 "$pollen" run cases/demo.toml --out runs/demo_case1 \
   --set 'body.frame_acceleration=[-2.0, 0.0, 0.0]' \
-  --set 'case.description="demo: paper Case 1 (a_x = -2 m/s^2) with fewer particles"' "$@"
+  --set 'case.description="demo: paper Case 1 (a_x = -2 m/s^2), coarse-grained (alpha = 8)"' "$@"
 echo
 echo "Run-out rate R_out [%] (paper Eq. 8; the paper's plateaus: about 91 % Case 1, 93 % Case 2)"
 printf '%8s %12s %12s\n' "t [s]" "Case 1" "Case 2"

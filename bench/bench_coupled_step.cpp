@@ -1,0 +1,89 @@
+// Google Benchmark of the coupling's cost: the same 1,000,000 particles of the paper (a strip
+// of the 2 mm floor layer at the paper's 15 % solid fraction, 0.2 m x 3 mm) in the paper's
+// box, stepped by the DEM alone and by the coupled CFD-DEM solver (Case 2: 50 x 20 x 20 gas
+// cells, k-epsilon, the established jet, 270 DEM steps per gas step). One iteration is one
+// coupling interval, 270 DEM steps, so each coupled iteration holds one gas step, one void
+// fraction and one drag deposit. Counter: particle_steps/s. Run with
+//   --benchmark_enable_random_interleaving=true --benchmark_repetitions=5
+// so that the two alternate (bench/README.md).
+#include <benchmark/benchmark.h>
+#include <tbb/global_control.h>
+
+#include <cstdlib>
+#include <memory>
+
+#include "src/coupling/coupled_case.hpp"
+#include "src/coupling/coupled_system.hpp"
+#include "src/dem/layer_generator.hpp"
+
+namespace pollen::coupling {
+namespace {
+
+int threads() {
+  const char* t = std::getenv("POLLEN_THREADS");
+  return t ? std::atoi(t) : 2;
+}
+
+CoupledCase paper_strip() {
+  CaseFile f = CaseFile::load(std::string(POLLEN_SOURCE_DIR) + "/cases/paper/case2.toml");
+  f.set("particles.layer.hi=[0.2, 0.003, 0.002]");  // 1.0e6 particles at 15 %
+  CoupledCase c = read_coupled_case(f);
+  f.reject_unknown_keys();
+  return c;
+}
+
+struct Fixture {
+  CoupledCase c = paper_strip();
+  std::unique_ptr<DemSystem> dem_only;
+  std::unique_ptr<CoupledSystem> coupled;
+
+  Fixture() {
+    ParticleStore p;
+    generate_layer(c.dem.layer, p);
+    ParticleStore q = p;
+    dem_only = std::make_unique<DemSystem>(c.dem.config, std::move(p));
+    auto gas = std::make_unique<gas::GasSolver>(c.gas.grid, c.gas.settings, c.gas.boundaries);
+    gas->solve_steady(c.gas.max_iterations, 0, [](int, const gas::StepReport&) {});
+    coupled = std::make_unique<CoupledSystem>(
+        std::make_unique<DemSystem>(c.dem.config, std::move(q)), std::move(gas), c.coupling);
+  }
+};
+
+Fixture& fixture() {
+  static Fixture f;
+  return f;
+}
+
+void report(benchmark::State& st, std::size_t particles, int steps) {
+  st.counters["particles"] = double(particles);
+  st.counters["particle_steps/s"] = benchmark::Counter(
+      double(particles) * steps, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_DemOnly(benchmark::State& st) {
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads());
+  Fixture& f = fixture();
+  const int n = f.c.coupling.dem_steps_per_gas_step;
+  for (auto _ : st)
+    for (int s = 0; s < n; ++s) f.dem_only->step();
+  report(st, f.dem_only->particles().size(), n);
+}
+
+void BM_Coupled(benchmark::State& st) {
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads());
+  Fixture& f = fixture();
+  const int n = f.c.coupling.dem_steps_per_gas_step;
+  for (auto _ : st)
+    for (int s = 0; s < n; ++s) f.coupled->step();
+  report(st, f.coupled->dem().particles().size(), n);
+  st.counters["coupling_share"] =
+      f.coupled->coupling_seconds() / (f.coupled->coupling_seconds() + f.coupled->dem_seconds());
+}
+
+BENCHMARK(BM_DemOnly)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_Coupled)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+}  // namespace
+}  // namespace pollen::coupling
+
+BENCHMARK_MAIN();
