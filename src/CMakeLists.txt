@@ -23,6 +23,9 @@ add_library(pollen_core STATIC
   coupling/particle_deposit.cpp
   coupling/coupled_system.cpp
   coupling/coupled_case.cpp
+  coupling/checkpoint.cpp
+  dem/dem_checkpoint.cpp
+  gas/gas_checkpoint.cpp
   util/state_hash.cpp
   util/peak_rss.cpp
   measure/laser_absorbance.cpp

@@ -30,6 +30,7 @@ pollen_test(test_dem_verification LABEL dem SOURCES
 # test presets leave their suites (EnergyConservation, Settling) out by name.
 pollen_test(test_dem_long LABEL dem SOURCES verification/test_energy_and_settling.cpp)
 pollen_test(test_case_file LABEL io SOURCES unit/test_case_file.cpp)
+pollen_test(test_restart LABEL io SOURCES verification/test_restart.cpp)
 pollen_test(test_measure LABEL io SOURCES verification/test_measure.cpp)
 pollen_test(test_gas_boundaries LABEL gas SOURCES unit/test_gas_boundaries.cpp)
 pollen_test(test_gas_sor LABEL gas SOURCES unit/test_red_black_sor.cpp)
@@ -46,3 +47,8 @@ pollen_test(test_coupling LABEL coupling SOURCES verification/test_coupling.cpp
   verification/test_coarse_grain.cpp)
 # The fluidised beds (about 1e8 particle-steps) alone: the sanitizer presets leave them out.
 pollen_test(test_coupling_long LABEL coupling SOURCES verification/test_fluidised_bed.cpp)
+
+# `pollen run --restart` end to end: the continued run's outputs equal the uninterrupted run's.
+add_test(NAME RestartCli.ContinuesBitForBit
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart_cli.sh $<TARGET_FILE:pollen>)
+set_tests_properties(RestartCli.ContinuesBitForBit PROPERTIES LABELS io TIMEOUT 600)

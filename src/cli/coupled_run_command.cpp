@@ -7,8 +7,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "src/cli/population_line.hpp"
+#include "src/coupling/checkpoint.hpp"
 #include "src/coupling/coupled_case.hpp"
 #include "src/coupling/coupled_system.hpp"
 #include "src/dem/layer_generator.hpp"
@@ -23,7 +25,8 @@ namespace {
 // Messages go to the terminal and to log.txt (flushed at once: nothing lost on a crash).
 class Log {
  public:
-  explicit Log(const std::filesystem::path& path) : m_file(std::fopen(path.c_str(), "w")) {}
+  Log(const std::filesystem::path& path, bool append)
+      : m_file(std::fopen(path.c_str(), append ? "a" : "w")) {}
   ~Log() {
     if (m_file) std::fclose(m_file);
   }
@@ -43,35 +46,34 @@ class Log {
 
 }  // namespace
 
-void run_coupled_case(CaseFile& file, const std::filesystem::path& out, int threads) {
+void run_coupled_case(CaseFile& file, const std::filesystem::path& out, int threads,
+                      const std::filesystem::path& restart_from) {
   using namespace coupling;
   CoupledCase c = read_coupled_case(file);
   file.reject_unknown_keys();
+  const bool restart = !restart_from.empty();
+  // What a checkpoint must match: every key but t_end (a run may be extended).
+  const std::string case_key = file.resolved_toml_without({"time.t_end"});
+  if (restart) check_checkpoint_case(restart_from, case_key);  // before anything is written
   std::filesystem::create_directories(out);
   write_text(out / "case_resolved.toml", file.resolved_toml() + "\n");
-  Log log(out / "log.txt");
+  Log log(out / "log.txt", restart);
   const bool tty = isatty(fileno(stdout));
 
   ParticleStore particles;
-  generate_layer(c.dem.layer, particles);
-  const std::size_t n0 = particles.size();
+  if (!restart) generate_layer(c.dem.layer, particles);
   const auto& g = c.gas.grid;
   const CoarseGrain& cg = c.dem.coarse_grain;
-  const std::uint64_t real0 = cg.real_count(n0);
   log.line("pollen run {}: CFD-DEM, gas {} x {} x {} cells, {} threads", file.name(), g.nx(),
            g.ny(), g.nz(), threads);
-  log.line("  {}", population_line(n0, cg, c.dem.real_diameter));
-  log.line(
-      "  dt = {:.4g} s (Tsuji bound, paper Eq. 6: {:.4g} s); {} DEM steps per gas step "
-      "(dt_gas = {:.4g} s); t_end = {} s",
-      c.dem.config.dt, c.dem.dt_tsuji, c.coupling.dem_steps_per_gas_step,
-      c.coupling.dem_steps_per_gas_step * c.dem.config.dt, c.dem.t_end);
   auto gas = std::make_unique<gas::GasSolver>(g, c.gas.settings, c.gas.boundaries);
   const auto t0 = std::chrono::steady_clock::now();
   auto seconds = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
-  if (c.initial_gas == InitialGas::established) {
+  if (restart) {
+    // The gas state comes from the checkpoint.
+  } else if (c.initial_gas == InitialGas::established) {
     log.line("  initial gas: the converged particle-free flow (CASE.md), solving it first ...");
     const bool ok = gas->solve_steady(c.gas.max_iterations, 0, [](int, const gas::StepReport&) {});
     if (!ok)
@@ -84,33 +86,75 @@ void run_coupled_case(CaseFile& file, const std::filesystem::path& out, int thre
   }
   CoupledSystem sys(std::make_unique<DemSystem>(c.dem.config, std::move(particles)), std::move(gas),
                     c.coupling);
+  RunCounters counters;
+  counters.next_checkpoint = c.checkpoint_interval;
+  if (restart) {
+    counters = read_checkpoint(restart_from, case_key, sys);
+    log.line("  restarted from {} at t = {:.6g} s (step {})",
+             checkpoint_path(restart_from).string(), sys.time(), sys.dem().steps());
+  }
+  const std::size_t n0 = sys.initial_particles();
+  const std::uint64_t real0 = cg.real_count(n0);
+  log.line("  {}", population_line(n0, cg, c.dem.real_diameter));
+  log.line(
+      "  dt = {:.4g} s (Tsuji bound, paper Eq. 6: {:.4g} s); {} DEM steps per gas step "
+      "(dt_gas = {:.4g} s); t_end = {} s",
+      c.dem.config.dt, c.dem.dt_tsuji, c.coupling.dem_steps_per_gas_step,
+      c.coupling.dem_steps_per_gas_step * c.dem.config.dt, c.dem.t_end);
   const std::size_t rss_startup = peak_rss_bytes();
 
-  // runout.csv: t, R_out [%], N_out per outlet, N_inside; appended and flushed row by row.
+  // runout.csv: t, R_out [%], N_out per outlet, N_inside; appended and flushed row by row. A
+  // restart cuts it back to the rows the checkpoint had seen and goes on appending.
   const auto& counts = sys.outlet_counts();
-  std::string header = "t,R_out";
-  for (const auto& name : counts.names) header += ",N_out_" + name;
-  header += ",N_inside\n";
-  auto runout = fmt::output_file((out / "runout.csv").string());
-  runout.print("{}", header);
+  const auto runout_path = out / "runout.csv";
+  if (restart) {
+    if (std::filesystem::absolute(restart_from) != std::filesystem::absolute(out))
+      std::filesystem::copy_file(restart_from / "runout.csv", runout_path,
+                                 std::filesystem::copy_options::overwrite_existing);
+    std::filesystem::resize_file(runout_path, counters.runout_bytes);
+  }
+  auto runout =
+      fmt::output_file(runout_path.string(), fmt::file::WRONLY | fmt::file::CREATE |
+                                                 (restart ? fmt::file::APPEND : fmt::file::TRUNC));
+  auto runout_print = [&](const std::string& text) {
+    runout.print("{}", text);
+    runout.flush();
+    counters.runout_bytes += text.size();
+  };
   auto runout_row = [&] {
     const double r_out = 100.0 * double(counts.total()) / double(std::max<std::size_t>(n0, 1));
     std::string row = fmt::format("{:.6f},{:.6f}", sys.time(), r_out);
     for (auto k : counts.counts) row += fmt::format(",{}", k);
     row += fmt::format(",{}\n", sys.inside());
-    runout.print("{}", row);
-    runout.flush();
+    runout_print(row);
   };
-  runout_row();
+  if (!restart) {
+    std::string header = "t,R_out";
+    for (const auto& name : counts.names) header += ",N_out_" + name;
+    runout_print(header + ",N_inside\n");
+    runout_row();
+  }
+  auto checkpoint = [&] {
+    while (counters.next_checkpoint <= sys.time() + 0.5 * c.dem.config.dt)
+      counters.next_checkpoint += c.checkpoint_interval;
+    write_checkpoint(out, case_key, sys, counters);
+    log.file_only(
+        fmt::format("checkpoint at t = {:.6f} s (step {})", sys.time(), sys.dem().steps()));
+  };
 
   const auto steps = static_cast<std::uint64_t>(std::llround(c.dem.t_end / c.dem.config.dt));
   const auto rows_every =
       static_cast<std::uint64_t>(std::max(1.0, std::round(c.runout_interval / c.dem.config.dt)));
+  if (sys.dem().steps() > steps)
+    throw std::runtime_error(fmt::format(
+        "the checkpoint is at t = {:.6g} s, past time.t_end = {} s: raise time.t_end to go on",
+        sys.time(), c.dem.t_end));
   const auto t_steps = std::chrono::steady_clock::now();
   auto last_print = t_steps;
-  std::uint64_t unconverged = 0;
-  double particle_steps = 0.0;
-  for (std::uint64_t s = 1; s <= steps; ++s) {
+  std::uint64_t& unconverged = counters.gas_steps_not_converged;
+  double particle_steps = 0.0;  // this session's, for its rate
+  const std::uint64_t first = sys.dem().steps() + 1;
+  for (std::uint64_t s = first; s <= steps; ++s) {
     const bool gas_step =
         (sys.dem().steps() % static_cast<std::uint64_t>(c.coupling.dem_steps_per_gas_step)) == 0;
     particle_steps += double(sys.dem().particles().size());
@@ -123,12 +167,20 @@ void run_coupled_case(CaseFile& file, const std::filesystem::path& out, int thre
                       sys.time(), c.gas.settings.max_outer_iterations,
                       sys.last_gas_step().residuals.continuity));
     }
-    if (s % rows_every == 0 || s == steps) runout_row();
+    // The row of the last step comes after its checkpoint, so that a run extended from it
+    // writes the rows an uninterrupted run would.
+    const bool regular_row = s % rows_every == 0;
+    if (regular_row) runout_row();
+    const bool checkpoint_due =
+        c.checkpoint_interval > 0.0 &&
+        (sys.time() + 0.5 * c.dem.config.dt >= counters.next_checkpoint || s == steps);
+    if (checkpoint_due) checkpoint();
+    if (s == steps && !regular_row) runout_row();
     const auto now = std::chrono::steady_clock::now();
     if (now - last_print > std::chrono::milliseconds(tty ? 500 : 10000) || s == steps) {
       last_print = now;
       const double wall = std::chrono::duration<double>(now - t_steps).count();
-      const double rate = double(s) / wall;
+      const double rate = double(s - first + 1) / wall;
       const double r_out = 100.0 * double(counts.total()) / double(n0);
       const std::string progress = fmt::format(
           "t = {:.4f} s  step {}/{}  {:.0f} steps/s  {:.3g} particle-steps/s  R_out {:.2f} %  "

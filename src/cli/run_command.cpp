@@ -29,6 +29,7 @@ struct RunOptions {
   std::vector<std::string> sets;
   int threads = 0;
   std::string out;
+  std::string restart;
 };
 
 CaseFile load_case(const RunOptions& o, DemCase& dem) {
@@ -63,15 +64,21 @@ CaseFile load_overridden(const RunOptions& o) {
 void run_case(const RunOptions& o) {
   const int threads = o.threads > 0 ? o.threads : tbb::info::default_concurrency();
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-  const std::filesystem::path out =
-      o.out.empty() ? fresh_run_folder(o.case_path) : std::filesystem::path(o.out);
+  // A restart continues in its own folder unless --out names another.
+  const std::filesystem::path out = !o.out.empty()       ? std::filesystem::path(o.out)
+                                    : !o.restart.empty() ? std::filesystem::path(o.restart)
+                                                         : fresh_run_folder(o.case_path);
   if (CaseFile file = load_overridden(o); is_gas_only(file)) {
+    if (!o.restart.empty())
+      throw std::runtime_error("--restart: only coupled CFD-DEM cases write checkpoints");
     run_gas_case(file, out, threads);
     return;
   } else if (coupling::is_coupled_case(file)) {
-    run_coupled_case(file, out, threads);
+    run_coupled_case(file, out, threads, o.restart);
     return;
   }
+  if (!o.restart.empty())
+    throw std::runtime_error("--restart: only coupled CFD-DEM cases write checkpoints");
   DemCase c;
   CaseFile f = load_case(o, c);
   std::filesystem::create_directories(out);
@@ -140,6 +147,10 @@ void add_run_commands(CLI::App& app) {
   run->add_option("--set", o->sets, "override a case-file key: key.path=value (repeatable)");
   run->add_option("--threads", o->threads, "worker threads (default: all cores)");
   run->add_option("--out", o->out, "output folder (default: runs/<case name>)");
+  run->add_option("--restart", o->restart,
+                  "continue the run in this folder from its checkpoint.bin (same case; "
+                  "time.t_end may be raised)")
+      ->check(CLI::ExistingDirectory);
   run->callback([o] { run_case(*o); });
 
   auto c = std::make_shared<RunOptions>();

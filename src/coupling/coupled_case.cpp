@@ -89,6 +89,8 @@ CoupledCase read_coupled_case(CaseFile& f) {
     f.fail("coupling.initial_gas", "expected \"established\" or \"at_rest\"");
   }
   c.runout_interval = f.number("output.runout_interval", 0.1, 1e-9, 1e9);
+  // Checkpoints (restart): every 0.1 s of simulated time by default, and at the end.
+  c.checkpoint_interval = f.number("output.checkpoint_interval", 0.1, 0.0, 1e9);
   // A text table of every particle is about 140 B per particle (3.7 GB at full scale): by
   // default only for runs of up to a million particles.
   const auto& l = c.dem.layer;

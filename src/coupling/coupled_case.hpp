@@ -22,6 +22,7 @@ struct CoupledCase {
   CouplingSettings coupling;
   InitialGas initial_gas = InitialGas::established;
   double runout_interval = 0.1;  // R_out rows every this many seconds (paper Fig. 6) [s]
+  double checkpoint_interval = 0.1;  // checkpoint.bin every this much simulated time; 0: none [s]
   bool particles_csv = true;     // particles_final.csv (default: only up to 1e6 particles)
 };
 

@@ -280,6 +280,25 @@ void CoupledSystem::check_particle_count(bool positions) const {
   }
 }
 
+void CoupledSystem::save_state(BinaryWriter& out) const {
+  m_dem->save_state(out);
+  m_gas->save_state(out);
+  out.value("coupling.initial", m_initial);
+  out.vector("coupling.outlet_counts", m_out.counts);
+  out.vector("coupling.leaving", m_leaving);
+  out.value("coupling.pending", m_pending);
+}
+
+void CoupledSystem::load_state(BinaryReader& in) {
+  m_dem->load_state(in);
+  m_gas->load_state(in);
+  m_initial = in.value<std::uint64_t>("coupling.initial");
+  in.vector("coupling.outlet_counts", m_out.counts, m_out.names.size());
+  in.vector("coupling.leaving", m_leaving);
+  m_pending = in.value<std::uint64_t>("coupling.pending");
+  check_particle_count(false);
+}
+
 std::array<double, 3> CoupledSystem::fluid_force_on_particles() const {
   const ParticleStore& p = m_dem->particles();
   std::array<double, 3> s{};

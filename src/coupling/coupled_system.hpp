@@ -96,6 +96,11 @@ class CoupledSystem {
   /// the box (nothing escaped through a wall).
   void check_particle_count(bool positions) const;
 
+  /// The DEM's and the gas's state plus the outlet counts and the particles leaving: a
+  /// system built from the same case and given this continues bit for bit, from any step.
+  void save_state(BinaryWriter& out) const;
+  void load_state(BinaryReader& in);
+
  private:
   void compute_drag_coefficients();
   void compute_fluid_forces();

@@ -14,6 +14,7 @@
 #include "src/dem/neighbour_list.hpp"
 #include "src/particles/cell_list.hpp"
 #include "src/particles/particle_store.hpp"
+#include "src/util/binary_io.hpp"
 
 namespace pollen {
 
@@ -70,6 +71,13 @@ class DemSystem {
   std::size_t pair_contacts() const;
   /// Bytes held by particles, cell list and neighbour list (capacities).
   std::size_t bytes() const;
+
+  /// Everything a step depends on: the particles in their stored order, the neighbour list
+  /// with its contact history, the displacement bound that schedules the next re-sort, the
+  /// counters. Restoring it continues the run bit for bit (dem_checkpoint.cpp). The config is
+  /// not saved: it comes from the case file.
+  void save_state(BinaryWriter& out) const;
+  void load_state(BinaryReader& in);
 
  private:
   [[noreturn]] void throw_non_finite() const;

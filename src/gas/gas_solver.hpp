@@ -17,6 +17,7 @@
 #include "src/gas/fields.hpp"
 #include "src/gas/gas_settings.hpp"
 #include "src/gas/pressure_solver.hpp"
+#include "src/util/binary_io.hpp"
 
 namespace pollen::gas {
 
@@ -95,6 +96,11 @@ class GasSolver {
 
   /// Throws GasNotConverged if any field is non-finite (names field, cell, step).
   void check_finite() const;
+
+  /// The fields, time and step count: all a step starts from (every coefficient system is
+  /// assembled afresh in each outer iteration; gas_checkpoint.cpp).
+  void save_state(BinaryWriter& out) const;
+  void load_state(BinaryReader& in);
 
  private:
   StepReport outer_iteration(double dt);

@@ -274,4 +274,20 @@ std::string CaseFile::resolved_toml() const {
   return out.str();
 }
 
+std::string CaseFile::resolved_toml_without(const std::vector<std::string>& keys) const {
+  toml::table t = m_resolved;
+  for (const auto& key : keys) {
+    toml::table* table = &t;
+    std::string rest = key;
+    for (auto dot = rest.find('.'); table && dot != std::string::npos; dot = rest.find('.')) {
+      table = (*table)[rest.substr(0, dot)].as_table();
+      rest = rest.substr(dot + 1);
+    }
+    if (table) table->erase(rest);
+  }
+  std::ostringstream out;
+  out << t;
+  return out.str();
+}
+
 }  // namespace pollen

@@ -51,6 +51,8 @@ class CaseFile {
 
   /// The case with every value read (defaults filled in), as TOML text.
   std::string resolved_toml() const;
+  /// The same, less the given dotted keys (e.g. "time.t_end").
+  std::string resolved_toml_without(const std::vector<std::string>& keys) const;
   const std::string& name() const { return m_name; }
 
   /// Error for `key` with the file and line prefix.

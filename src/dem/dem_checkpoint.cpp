@@ -1,0 +1,62 @@
+// DemSystem's checkpoint: the state that the next steps read, so that a restored system
+// takes exactly the steps the original would have. Scratch (cell list, the previous
+// neighbour list, build and contact buffers) is rebuilt or overwritten before it is read.
+#include <fmt/format.h>
+
+#include "src/dem/dem_system.hpp"
+
+namespace pollen {
+
+void DemSystem::save_state(BinaryWriter& out) const {
+  out.value("dem.particles", static_cast<std::uint64_t>(m_p.size()));
+  out.value("dem.has_fluid_force", static_cast<std::uint8_t>(m_p.has_fluid_force));
+  int column = 0;
+  // for_each_column only reads here; it has no const overload.
+  const_cast<ParticleStore&>(m_p).for_each_column(
+      [&](const auto& c) { out.vector(fmt::format("dem.column.{}", column++), c); });
+  out.vector("dem.list.offsets", m_list.offsets);
+  out.vector("dem.list.partner", m_list.partner);
+  out.vector("dem.list.xi_x", m_list.xi_x);
+  out.vector("dem.list.xi_y", m_list.xi_y);
+  out.vector("dem.list.xi_z", m_list.xi_z);
+  out.vector("dem.list.has_lower", m_list.has_lower);
+  out.vector("dem.list.active", m_list.active);
+  out.vector("dem.list.receivers", m_list.receivers);
+  out.value("dem.list.max_span", m_list.max_span);
+  out.value("dem.list.uniform_radius", static_cast<std::uint8_t>(m_list.uniform_radius));
+  out.vector("dem.removed", m_removed);
+  out.value("dem.uniform_inv_mass", m_uniform_inv_mass);
+  out.value("dem.moved_bound", m_moved_bound);
+  out.value("dem.force_rebuild", static_cast<std::uint8_t>(m_force_rebuild));
+  out.value("dem.steps", m_steps);
+  out.value("dem.rebuilds", m_rebuilds);
+  out.value("dem.frame_acceleration", m_config.frame_acceleration);
+}
+
+void DemSystem::load_state(BinaryReader& in) {
+  const auto n = in.value<std::uint64_t>("dem.particles");
+  m_p = ParticleStore{};
+  if (in.value<std::uint8_t>("dem.has_fluid_force")) m_p.enable_fluid_force();
+  int column = 0;
+  m_p.for_each_column(
+      [&](auto& c) { in.vector(fmt::format("dem.column.{}", column++), c, std::size_t(n)); });
+  in.vector("dem.list.offsets", m_list.offsets, std::size_t(n) + 1);
+  in.vector("dem.list.partner", m_list.partner);
+  in.vector("dem.list.xi_x", m_list.xi_x, m_list.partner.size());
+  in.vector("dem.list.xi_y", m_list.xi_y, m_list.partner.size());
+  in.vector("dem.list.xi_z", m_list.xi_z, m_list.partner.size());
+  in.vector("dem.list.has_lower", m_list.has_lower);
+  in.vector("dem.list.active", m_list.active);
+  in.vector("dem.list.receivers", m_list.receivers);
+  m_list.max_span = in.value<std::uint32_t>("dem.list.max_span");
+  m_list.uniform_radius = in.value<std::uint8_t>("dem.list.uniform_radius") != 0;
+  in.vector("dem.removed", m_removed);
+  m_uniform_inv_mass = in.value<double>("dem.uniform_inv_mass");
+  m_moved_bound = in.value<double>("dem.moved_bound");
+  m_force_rebuild = in.value<std::uint8_t>("dem.force_rebuild") != 0;
+  m_steps = in.value<std::uint64_t>("dem.steps");
+  m_rebuilds = in.value<std::uint64_t>("dem.rebuilds");
+  m_config.frame_acceleration = in.value<Vec3<double>>("dem.frame_acceleration");
+}
+
+}  // namespace pollen

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# `pollen run --restart` continues a run bit for bit (issue: restart): the reduced demo run
+# uninterrupted to 0.04 s against the same run stopped at 0.023 s (its end checkpoint lies
+# inside a coupling interval) and continued with time.t_end raised to 0.04 s. runout.csv and
+# particles_final.csv must be byte-identical; a restart with another case must be refused
+# with exit code 1 and a message naming the checkpoint, before anything is written.
+set -euo pipefail
+pollen=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+case_file="$(dirname "$0")/../cases/demo.toml"
+common=(--set particles.layer.solid_fraction=0.02 --set output.runout_interval=0.005
+        --set output.checkpoint_interval=0.01 --set 'coupling.initial_gas="at_rest"'
+        --set 'body.frame_acceleration=[-2.0, 0.0, 0.0]' --threads 2)
+"$pollen" run "$case_file" "${common[@]}" --set time.t_end=0.04 --out "$work/a" > /dev/null
+"$pollen" run "$case_file" "${common[@]}" --set time.t_end=0.023 --out "$work/b" > /dev/null
+"$pollen" run "$case_file" "${common[@]}" --set time.t_end=0.04 --restart "$work/b" > /dev/null
+cmp "$work/a/runout.csv" "$work/b/runout.csv"
+cmp "$work/a/particles_final.csv" "$work/b/particles_final.csv"
+cp "$work/b/case_resolved.toml" "$work/resolved_before.toml"
+if "$pollen" run "$case_file" "${common[@]}" --set time.t_end=0.05 --set contact.friction=0.2 \
+    --restart "$work/b" > "$work/refused.txt" 2>&1; then
+  echo "a restart with another friction coefficient was not refused" >&2
+  exit 1
+fi
+grep -q "different case" "$work/refused.txt"
+cmp "$work/b/case_resolved.toml" "$work/resolved_before.toml"  # nothing overwritten
+echo "restart: runout.csv and particles_final.csv equal the uninterrupted run's; another case refused"

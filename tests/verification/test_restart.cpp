@@ -1,0 +1,187 @@
+// Checkpoints (src/coupling/checkpoint.hpp):
+// - a coupled system saved after M steps and restored into a fresh system of the same case
+//   takes the remaining steps exactly as the uninterrupted one: every particle column, the
+//   contact history, the outlet counts and every gas field bitwise equal (reference: the
+//   uninterrupted run itself; tolerance: none). The system is a cluster of touching particles
+//   rising (gravity reversed) against a ceiling, half under an outlet: some leave in both
+//   halves of the run, the others pile up against the ceiling in contacts with tangential
+//   history. M lies inside a coupling interval, while particles that left await removal;
+// - a checkpoint write that fails half-way (the temporary file left behind, or the write
+//   refused) leaves the previous checkpoint whole and loadable; a truncated checkpoint is
+//   refused, as is one of another case.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "src/coupling/checkpoint.hpp"
+#include "src/coupling/coupled_system.hpp"
+#include "src/util/random.hpp"
+#include "tests/gas_support.hpp"
+
+namespace pollen {
+namespace {
+
+constexpr double kD = 70e-6, kRhoP = 1000.0;
+
+std::unique_ptr<coupling::CoupledSystem> make_system() {
+  CaseFile f = CaseFile::parse(R"(
+[grid]
+cells = [3, 3, 3]
+size = [0.006, 0.006, 0.006]
+[gas]
+density = 1.205
+viscosity = 2.0e-5
+turbulence = "laminar"
+[gas.solver]
+tolerance = 1e-8
+max_outer_iterations = 50
+[body]
+gravity = [0.0, 0.0, 9.81]
+[patches.hole]
+type = "outlet"
+face = "z_max"
+centre = [0.003, 0.003, 0.006]
+size = [0.002, 0.002]
+)",
+                               "restart_box");
+  const gas::GasCase gc = gas::read_gas_case(f);
+  f.reject_unknown_keys();
+  auto gas = std::make_unique<gas::GasSolver>(gc.grid, gc.settings, gc.boundaries);
+  // 10 x 10 x 4 particles touching on a lattice of spacing d, 1.3 mm below the ceiling.
+  ParticleStore p;
+  const double mass = kRhoP * 3.141592653589793 / 6.0 * kD * kD * kD;
+  std::uint32_t id = 0;
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < 10; ++j)
+      for (int i = 0; i < 10; ++i, ++id) {
+        const std::size_t at =
+            p.add(0.00365 + i * kD, 0.00265 + j * kD, 0.0043 + k * kD, 0.5 * kD, mass, id);
+        // Random velocities of up to 5 mm/s: oblique contacts, so tangential history.
+        p.vx[at] = 0.01 * (uniform01(5, 3 * id) - 0.5);
+        p.vy[at] = 0.01 * (uniform01(5, 3 * id + 1) - 0.5);
+        p.vz[at] = 0.01 * (uniform01(5, 3 * id + 2) - 0.5);
+      }
+  DemConfig c;
+  c.contact.k_n = 4.0;
+  c.contact.k_t = 4.0;
+  c.contact.restitution = 0.9;
+  c.contact.friction = 0.3;
+  c.dt = 3.7e-6;
+  c.gravity = {0.0, 0.0, 9.81};
+  c.box.hi = {0.006, 0.006, 0.006};
+  c.box.openings.push_back({5, {0.002, 0.002}, {0.004, 0.004}});
+  c.skin = 0.25 * kD;
+  coupling::CouplingSettings s;
+  s.dem_steps_per_gas_step = 100;
+  return std::make_unique<coupling::CoupledSystem>(std::make_unique<DemSystem>(c, std::move(p)),
+                                                   std::move(gas), s);
+}
+
+void expect_equal(const coupling::CoupledSystem& a, const coupling::CoupledSystem& b) {
+  ParticleStore& p = const_cast<ParticleStore&>(a.dem().particles());
+  ParticleStore& q = const_cast<ParticleStore&>(b.dem().particles());
+  ASSERT_EQ(p.size(), q.size());
+  std::vector<std::vector<unsigned char>> pa, qa;
+  auto bytes = [](auto& list) {
+    return [&list](const auto& c) {
+      const auto* b = reinterpret_cast<const unsigned char*>(c.data());
+      list.emplace_back(b, b + c.size() * sizeof(c[0]));
+    };
+  };
+  p.for_each_state_column(bytes(pa));
+  q.for_each_state_column(bytes(qa));
+  for (std::size_t c = 0; c < pa.size(); ++c) EXPECT_EQ(pa[c], qa[c]) << "particle column " << c;
+  EXPECT_EQ(a.dem().neighbours().xi_x, b.dem().neighbours().xi_x);
+  EXPECT_EQ(a.dem().neighbours().xi_y, b.dem().neighbours().xi_y);
+  EXPECT_EQ(a.outlet_counts().counts, b.outlet_counts().counts);
+  EXPECT_EQ(a.dem().steps(), b.dem().steps());
+  for (int axis = 0; axis < 3; ++axis)
+    EXPECT_EQ(a.gas().fields().velocity(axis), b.gas().fields().velocity(axis));
+  EXPECT_EQ(a.gas().fields().p, b.gas().fields().p);
+}
+
+std::filesystem::path fresh_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("pollen_restart_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+TEST(Restart, ContinuesBitForBit) {
+  // 29.6 ms; the checkpoint at 21.3 ms, while particles pile up in contact against the
+  // ceiling beside the hole and some that left await removal.
+  constexpr int kTotal = 8000, kFirst = 5769;
+  auto whole = make_system();
+  for (int n = 0; n < kTotal; ++n) whole->step();
+  ASSERT_GT(whole->outlet_counts().total(), 0u);
+
+  const auto dir = fresh_dir("bitwise");
+  auto first = make_system();
+  for (int n = 0; n < kFirst; ++n) first->step();
+  const auto out_at_checkpoint = first->outlet_counts().total();
+  std::printf(
+      "restart: %llu of %llu out at the checkpoint, %llu pending removal; %llu at the end\n",
+      (unsigned long long)out_at_checkpoint, (unsigned long long)first->initial_particles(),
+      (unsigned long long)first->pending_removal(),
+      (unsigned long long)whole->outlet_counts().total());
+  EXPECT_GT(out_at_checkpoint, 0u);
+  EXPECT_GT(first->pending_removal(), 0u);
+  std::size_t sliding = 0;
+  for (float v : first->dem().neighbours().xi_x) sliding += v != 0.0f;
+  std::printf("restart: %zu contacts with tangential history at the checkpoint, %zu pairs\n",
+              sliding, first->dem().pair_contacts());
+  EXPECT_GT(sliding, 0u);
+  EXPECT_LT(out_at_checkpoint, whole->outlet_counts().total());
+  coupling::RunCounters counters;
+  counters.runout_bytes = 123;
+  coupling::write_checkpoint(dir, "case", *first, counters);
+
+  auto resumed = make_system();
+  const auto back = coupling::read_checkpoint(dir, "case", *resumed);
+  EXPECT_EQ(back.runout_bytes, 123u);
+  for (int n = kFirst; n < kTotal; ++n) resumed->step();
+  expect_equal(*whole, *resumed);
+}
+
+TEST(Restart, InterruptedWriteLeavesThePreviousCheckpoint) {
+  const auto dir = fresh_dir("interrupted");
+  auto sys = make_system();
+  for (int n = 0; n < 300; ++n) sys->step();
+  coupling::write_checkpoint(dir, "case", *sys, {});
+  auto at_300 = make_system();
+  coupling::read_checkpoint(dir, "case", *at_300);
+  for (int n = 0; n < 300; ++n) sys->step();
+
+  // A crash while writing the next one leaves a partial temporary file...
+  {
+    std::ofstream partial(dir / "checkpoint.bin.tmp", std::ios::binary);
+    partial << "pollen checkpoint, cut short";
+  }
+  auto loaded = make_system();
+  coupling::read_checkpoint(dir, "case", *loaded);
+  expect_equal(*at_300, *loaded);
+  // ... and a write that fails (here the temporary name is taken by a directory) throws and
+  // leaves it too.
+  std::filesystem::remove(dir / "checkpoint.bin.tmp");
+  std::filesystem::create_directory(dir / "checkpoint.bin.tmp");
+  EXPECT_THROW(coupling::write_checkpoint(dir, "case", *sys, {}), std::runtime_error);
+  auto again = make_system();
+  coupling::read_checkpoint(dir, "case", *again);
+  expect_equal(*at_300, *again);
+
+  // A truncated checkpoint is refused, naming the file; so is one of another case.
+  EXPECT_THROW(coupling::read_checkpoint(dir, "another case", *make_system()), std::runtime_error);
+  const auto size = std::filesystem::file_size(coupling::checkpoint_path(dir));
+  std::filesystem::resize_file(coupling::checkpoint_path(dir), size - 9);
+  try {
+    coupling::read_checkpoint(dir, "case", *make_system());
+    ADD_FAILURE() << "a truncated checkpoint was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("checkpoint.bin"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace pollen
