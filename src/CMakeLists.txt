@@ -30,10 +30,14 @@ add_library(pollen_core STATIC
   measure/piv_image.cpp
   measure/piv_correlation.cpp
   measure/piv_comparison.cpp
+  output/particle_selection.cpp
+  output/xdmf.cpp
+  output/hdf5_output.cpp
 )
 target_link_libraries(pollen_core
   PUBLIC pollen_kernels TBB::tbb tomlplusplus::tomlplusplus
-  PRIVATE fmt::fmt Eigen3::Eigen)  # Eigen: the FFT of measure/piv_correlation.cpp only
+  PRIVATE fmt::fmt Eigen3::Eigen  # Eigen: the FFT of measure/piv_correlation.cpp only
+  HDF5::HDF5)  # output/hdf5_output.cpp only; no HDF5 type appears in a header
 target_compile_options(pollen_core PRIVATE -Wall -Wextra)
 
 add_executable(pollen

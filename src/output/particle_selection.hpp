@@ -1,0 +1,25 @@
+#pragma once
+// Which particles a snapshot keeps. A full-scale run holds 2.7e7 particles, so snapshots
+// usually thin them: by id (every stride-th id, the same particles in every snapshot whatever
+// order the store holds them in) and optionally by a box around the region of interest.
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "src/particles/particle_store.hpp"
+
+namespace pollen::output {
+
+struct ParticleSelection {
+  struct Box {
+    std::array<double, 3> lo, hi;  // [m]; a particle is inside if lo <= centre <= hi per axis
+  };
+  std::size_t stride = 1;     // keep ids with id % stride == 0 (0 is taken as 1)
+  std::optional<Box> region;  // none: the whole box
+};
+
+/// Store indices of the selected particles, in ascending id order.
+std::vector<std::size_t> select_particles(const ParticleStore& p, const ParticleSelection& s);
+
+}  // namespace pollen::output
