@@ -46,3 +46,6 @@ pollen_test(test_coupling LABEL coupling SOURCES verification/test_coupling.cpp
   verification/test_coarse_grain.cpp)
 # The fluidised beds (about 1e8 particle-steps) alone: the sanitizer presets leave them out.
 pollen_test(test_coupling_long LABEL coupling SOURCES verification/test_fluidised_bed.cpp)
+# HDF5 + XDMF output; the test reads the file back through the HDF5 C API itself.
+pollen_test(test_output LABEL io SOURCES verification/test_output.cpp)
+target_link_libraries(test_output PRIVATE HDF5::HDF5)
