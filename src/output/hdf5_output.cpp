@@ -85,7 +85,12 @@ struct Hdf5Output::Impl {
   bool has_grid = false;
   gas::Grid grid;
   XdmfIndex index;
-  std::vector<double> buffer;  // gather buffer, reused between snapshots
+  // Gather buffers, reused between snapshots: fresh 1e6-particle buffers cost page faults
+  // comparable to the writes themselves.
+  std::vector<double> buffer;
+  std::vector<std::uint32_t> ids;
+  std::vector<float> diameter;
+  SelectionScratch selection;
 
   [[noreturn]] void fail(const std::string& what) const {
     throw std::runtime_error(
@@ -327,7 +332,7 @@ void Hdf5Output::write_particles(int index, double t, const ParticleStore& p,
   Impl& m = *m_impl;
   if (index < 0) m.fail_plain(fmt::format("particle snapshot index {} is negative", index));
   const std::string name = fmt::format("/particles/{:05d}", index);
-  const std::vector<std::size_t> sel = select_particles(p, selection);
+  const std::vector<std::uint32_t>& sel = select_particles(p, selection, m.selection);
   const hsize_t count = sel.size();
 
   Handle grp = m.group(name);
@@ -344,7 +349,8 @@ void Hdf5Output::write_particles(int index, double t, const ParticleStore& p,
                         selection.region->hi.data(), name, 3);
   }
 
-  std::vector<std::uint32_t> ids(sel.size());
+  auto& ids = m.ids;
+  ids.resize(sel.size());
   for (std::size_t n = 0; n < sel.size(); ++n) ids[n] = p.id[sel[n]];
   m.dataset(grp.get(), name, "id", H5T_STD_U32LE, H5T_NATIVE_UINT32, {count}, ids.data(), "1");
 
@@ -365,7 +371,8 @@ void Hdf5Output::write_particles(int index, double t, const ParticleStore& p,
   vector("angular_velocity", p.wx, p.wy, p.wz, "rad/s");
 
   // Float, as the store keeps the radius: 2 r is exact in float, so nothing is lost.
-  std::vector<float> diameter(sel.size());
+  auto& diameter = m.diameter;
+  diameter.resize(sel.size());
   for (std::size_t n = 0; n < sel.size(); ++n) diameter[n] = 2.0f * p.radius[sel[n]];
   m.dataset(grp.get(), name, "diameter", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, {count}, diameter.data(),
             "m");

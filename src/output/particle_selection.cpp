@@ -6,7 +6,9 @@
 
 namespace pollen::output {
 
-std::vector<std::size_t> select_particles(const ParticleStore& p, const ParticleSelection& s) {
+const std::vector<std::uint32_t>& select_particles(const ParticleStore& p,
+                                                   const ParticleSelection& s,
+                                                   SelectionScratch& scratch) {
   const std::size_t stride = std::max<std::size_t>(s.stride, 1);
   const auto inside = [&](std::size_t i) {
     if (!s.region) return true;
@@ -14,17 +16,25 @@ std::vector<std::size_t> select_particles(const ParticleStore& p, const Particle
     return lo[0] <= p.x[i] && p.x[i] <= hi[0] && lo[1] <= p.y[i] && p.y[i] <= hi[1] &&
            lo[2] <= p.z[i] && p.z[i] <= hi[2];
   };
-  // Sort (id, index) pairs packed in one 64-bit key: ids are unique, so the order is total
-  // and the sort compares plain integers, not p.id[] through an index. The index fits in 32
-  // bits: unique 32-bit ids bound the store's size.
-  std::vector<std::uint64_t> keys;
-  keys.reserve(p.size() / stride + 1);
+  auto& keys = scratch.keys;
+  auto& index = scratch.index;
+  keys.clear();
+  index.clear();
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.id[i] % stride == 0 && inside(i)) keys.push_back(std::uint64_t(p.id[i]) << 32 | i);
-  std::sort(keys.begin(), keys.end());
-  std::vector<std::size_t> out(keys.size());
-  for (std::size_t n = 0; n < keys.size(); ++n) out[n] = keys[n] & 0xffffffffu;
-  return out;
+    if (p.id[i] % stride == 0 && inside(i)) {
+      keys.push_back(p.id[i]);
+      index.push_back(static_cast<std::uint32_t>(i));
+    }
+  // The cell list's radix sort (deterministic, parallel): at 1e6 particles std::sort of
+  // (id, index) pairs took 2/3 of a whole snapshot's time (bench_output).
+  radix_sort(keys, index, 32, scratch.sort);
+  return index;
+}
+
+std::vector<std::size_t> select_particles(const ParticleStore& p, const ParticleSelection& s) {
+  SelectionScratch scratch;
+  const auto& index = select_particles(p, s, scratch);
+  return {index.begin(), index.end()};
 }
 
 }  // namespace pollen::output

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "src/particles/particle_store.hpp"
+#include "src/particles/radix_sort.hpp"
 
 namespace pollen::output {
 
@@ -19,7 +20,21 @@ struct ParticleSelection {
   std::optional<Box> region;  // none: the whole box
 };
 
-/// Store indices of the selected particles, in ascending id order.
+/// Buffers of select_particles, kept by a caller that selects repeatedly: at 1e6 particles
+/// the first touch of fresh buffers cost as much as the sort itself (bench_output).
+struct SelectionScratch {
+  std::vector<std::uint64_t> keys;
+  std::vector<std::uint32_t> index;
+  RadixSortScratch sort;
+};
+
+/// Store indices of the selected particles, in ascending id order; the result lives in
+/// `scratch.index` until the next call. (32-bit: unique 32-bit ids bound the store's size.)
+const std::vector<std::uint32_t>& select_particles(const ParticleStore& p,
+                                                   const ParticleSelection& s,
+                                                   SelectionScratch& scratch);
+
+/// The same, with buffers of its own.
 std::vector<std::size_t> select_particles(const ParticleStore& p, const ParticleSelection& s);
 
 }  // namespace pollen::output
