@@ -24,6 +24,9 @@ add_library(pollen_core STATIC
   coupling/coupled_system.cpp
   coupling/coupled_case.cpp
   coupling/checkpoint.cpp
+  output/planes.cpp
+  output/run_output.cpp
+  output/output_case.cpp
   dem/dem_checkpoint.cpp
   gas/gas_checkpoint.cpp
   util/state_hash.cpp

@@ -106,6 +106,16 @@ void run_coupled_case(CaseFile& file, const std::filesystem::path& out, int thre
   // runout.csv: t, R_out [%], N_out per outlet, N_inside; appended and flushed row by row. A
   // restart cuts it back to the rows the checkpoint had seen and goes on appending.
   const auto& counts = sys.outlet_counts();
+  // run.h5 (docs/output.md); a restarted run writes the snapshots after its restart into a
+  // file of its own, so that the earlier one stays as it was.
+  std::unique_ptr<output::RunOutput> h5;
+  if (c.output.hdf5) {
+    const std::string name =
+        restart ? fmt::format("run_from_step_{}.h5", sys.dem().steps()) : std::string("run.h5");
+    std::vector<std::string> outlets(counts.names.begin(), counts.names.end());
+    h5 = std::make_unique<output::RunOutput>(out / name, file.resolved_toml(), outlets, c.output,
+                                             cg.alpha, sys.time(), c.dem.t_end);
+  }
   const auto runout_path = out / "runout.csv";
   if (restart) {
     if (std::filesystem::absolute(restart_from) != std::filesystem::absolute(out))
@@ -127,6 +137,7 @@ void run_coupled_case(CaseFile& file, const std::filesystem::path& out, int thre
     for (auto k : counts.counts) row += fmt::format(",{}", k);
     row += fmt::format(",{}\n", sys.inside());
     runout_print(row);
+    if (h5) h5->series(sys);
   };
   if (!restart) {
     std::string header = "t,R_out";
@@ -159,6 +170,7 @@ void run_coupled_case(CaseFile& file, const std::filesystem::path& out, int thre
         (sys.dem().steps() % static_cast<std::uint64_t>(c.coupling.dem_steps_per_gas_step)) == 0;
     particle_steps += double(sys.dem().particles().size());
     sys.step();
+    if (h5) h5->after_step(sys, c.dem.config.dt);
     if (gas_step && !sys.last_gas_step().converged) {
       ++unconverged;
       log.file_only(
@@ -219,18 +231,24 @@ void run_coupled_case(CaseFile& file, const std::filesystem::path& out, int thre
   for (std::size_t k = 0; k < counts.names.size(); ++k)
     per_outlet += fmt::format("{}\"{}\": {}", k ? ", " : "", counts.names[k], counts.counts[k]);
   const double r_out = 100.0 * double(counts.total()) / double(n0);
-  write_text(out / "summary.json",
-             fmt::format("{{\n  \"parcels_initial\": {},\n  \"real_particles_initial\": {},\n"
-                         "  \"steps\": {},\n  \"t_end\": {:.9g},\n  \"wall_seconds\": {:.6g},\n"
-                         "  \"particle_steps_per_second\": {:.6g},\n  \"R_out_final\": {:.6f},\n"
-                         "  \"N_out\": {{{}}},\n  \"N_inside\": {},\n  \"peak_rss_bytes\": {},\n"
-                         "  \"dem_steps_per_gas_step\": {},\n  \"gas_steps_not_converged\": {},\n"
-                         "  \"dem_seconds\": {:.6g},\n  \"coupling_seconds\": {:.6g},\n"
-                         "  \"dt\": {:.6g},\n  \"dt_tsuji\": {:.6g},\n  \"threads\": {}\n}}\n",
-                         n0, real0, steps, sys.time(), wall, particle_steps / wall, r_out,
-                         per_outlet, sys.inside(), rss_after_steps,
-                         c.coupling.dem_steps_per_gas_step, unconverged, sys.dem_seconds(),
-                         sys.coupling_seconds(), c.dem.config.dt, c.dem.dt_tsuji, threads));
+  write_text(
+      out / "summary.json",
+      fmt::format("{{\n  \"parcels_initial\": {},\n  \"real_particles_initial\": {},\n"
+                  "  \"steps\": {},\n  \"t_end\": {:.9g},\n  \"wall_seconds\": {:.6g},\n"
+                  "  \"particle_steps_per_second\": {:.6g},\n  \"R_out_final\": {:.6f},\n"
+                  "  \"N_out\": {{{}}},\n  \"N_inside\": {},\n  \"peak_rss_bytes\": {},\n"
+                  "  \"dem_steps_per_gas_step\": {},\n  \"gas_steps_not_converged\": {},\n"
+                  "  \"dem_seconds\": {:.6g},\n  \"coupling_seconds\": {:.6g},\n"
+                  "  \"output_seconds\": {:.6g},\n  \"snapshots\": {},\n"
+                  "  \"dt\": {:.6g},\n  \"dt_tsuji\": {:.6g},\n  \"threads\": {}\n}}\n",
+                  n0, real0, steps, sys.time(), wall, particle_steps / wall, r_out, per_outlet,
+                  sys.inside(), rss_after_steps, c.coupling.dem_steps_per_gas_step, unconverged,
+                  sys.dem_seconds(), sys.coupling_seconds(), h5 ? h5->seconds() : 0.0,
+                  h5 ? h5->snapshots() : 0, c.dem.config.dt, c.dem.dt_tsuji, threads));
+  if (h5)
+    log.line("  output: {} snapshots and the series in {} ({:.2f} s, {:.1f} % of the stepping)",
+             h5->snapshots(), h5->path().filename().string(), h5->seconds(),
+             100.0 * h5->seconds() / std::max(wall, 1e-9));
   log.line("R_out = {:.3f} % after {} s; {} gas steps did not reach the tolerance; wrote {}", r_out,
            sys.time(), unconverged, out.string());
 }

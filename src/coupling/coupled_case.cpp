@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "kernels/integrate/time_step.hpp"
+#include "src/output/output_case.hpp"
 
 namespace pollen::coupling {
 
@@ -91,6 +92,7 @@ CoupledCase read_coupled_case(CaseFile& f) {
   c.runout_interval = f.number("output.runout_interval", 0.1, 1e-9, 1e9);
   // Checkpoints (restart): every 0.1 s of simulated time by default, and at the end.
   c.checkpoint_interval = f.number("output.checkpoint_interval", 0.1, 0.0, 1e9);
+  c.output = output::read_output_spec(f, c.gas.grid);
   // A text table of every particle is about 140 B per particle (3.7 GB at full scale): by
   // default only for runs of up to a million particles.
   const auto& l = c.dem.layer;

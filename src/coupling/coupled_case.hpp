@@ -8,6 +8,7 @@
 #include "src/gas/gas_case.hpp"
 #include "src/io/case_file.hpp"
 #include "src/io/dem_case.hpp"
+#include "src/output/run_output.hpp"
 
 namespace pollen::coupling {
 
@@ -24,6 +25,7 @@ struct CoupledCase {
   double runout_interval = 0.1;  // R_out rows every this many seconds (paper Fig. 6) [s]
   double checkpoint_interval = 0.1;  // checkpoint.bin every this much simulated time; 0: none [s]
   bool particles_csv = true;     // particles_final.csv (default: only up to 1e6 particles)
+  output::OutputSpec output;     // run.h5 snapshots and series (docs/output.md)
 };
 
 /// A case file with both [grid] and [particles] is coupled.

@@ -146,19 +146,30 @@ void DemSystem::rebuild() {
   ++m_rebuilds;
 }
 
-std::size_t DemSystem::pair_contacts() const {
+DemSystem::ContactStatistics DemSystem::contact_statistics() const {
   const auto n = static_cast<std::uint32_t>(m_p.size());
-  std::size_t slots = 0;
+  ContactStatistics c;
   for (std::uint32_t i = 0; i < n; ++i) {
+    const double pos[3] = {m_p.x[i], m_p.y[i], m_p.z[i]};
+    const double ri = m_p.radius[i];
     for (std::uint32_t s = m_list.offsets[i]; s < m_list.offsets[i + 1]; ++s) {
       const std::uint32_t j = m_list.partner[s];
-      if (j >= n) continue;
-      const double dx = m_p.x[i] - m_p.x[j], dy = m_p.y[i] - m_p.y[j], dz = m_p.z[i] - m_p.z[j];
-      const double reach = double(m_p.radius[i]) + double(m_p.radius[j]);
-      if (dx * dx + dy * dy + dz * dz < reach * reach) ++slots;
+      if (j >= n) {  // a wall: overlap r - gap (infinite gap over an opening)
+        const double overlap = ri - m_config.box.gap_at(j - n, pos);
+        if (overlap > 0.0)
+          c.max_overlap_over_d = std::max(c.max_overlap_over_d, overlap / (2 * ri));
+        continue;
+      }
+      const double dx = pos[0] - m_p.x[j], dy = pos[1] - m_p.y[j], dz = pos[2] - m_p.z[j];
+      const double reach = ri + double(m_p.radius[j]);
+      const double dist2 = dx * dx + dy * dy + dz * dz;
+      if (dist2 >= reach * reach) continue;
+      ++c.pair_contacts;  // half list: each pair once
+      const double d_min = 2.0 * std::min(ri, double(m_p.radius[j]));
+      c.max_overlap_over_d = std::max(c.max_overlap_over_d, (reach - std::sqrt(dist2)) / d_min);
     }
   }
-  return slots;  // half list: each pair once
+  return c;
 }
 
 std::size_t DemSystem::bytes() const {

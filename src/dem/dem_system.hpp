@@ -68,7 +68,12 @@ class DemSystem {
   void rebuild();
 
   /// Particle pairs with positive overlap now (each pair once).
-  std::size_t pair_contacts() const;
+  std::size_t pair_contacts() const { return contact_statistics().pair_contacts; }
+  struct ContactStatistics {
+    std::size_t pair_contacts = 0;    // particle pairs with positive overlap
+    double max_overlap_over_d = 0.0;  // largest overlap / smaller diameter, walls included
+  };
+  ContactStatistics contact_statistics() const;
   /// Bytes held by particles, cell list and neighbour list (capacities).
   std::size_t bytes() const;
 

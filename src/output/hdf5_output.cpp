@@ -381,6 +381,35 @@ void Hdf5Output::write_particles(int index, double t, const ParticleStore& p,
   m.publish();
 }
 
+void Hdf5Output::write_array(const std::string& group, const std::string& name,
+                             const std::vector<std::size_t>& dims, const std::vector<double>& data,
+                             const std::string& units, double time) {
+  QuietErrors quiet;
+  Impl& m = *m_impl;
+  std::size_t count = 1;
+  for (auto d : dims) count *= d;
+  if (group.empty() || group[0] != '/')
+    m.fail_plain("group " + group + " must be an absolute path");
+  if (count != data.size())
+    m.fail_plain(
+        fmt::format("{}/{}: {} values for a shape of {}", group, name, data.size(), count));
+  // Create the path one level at a time; the deepest new group gets the time.
+  std::string path;
+  for (std::size_t at = 1; at <= group.size(); ++at) {
+    if (at < group.size() && group[at] != '/') continue;
+    path = group.substr(0, at);
+    if (H5Lexists(m.file.get(), path.c_str(), H5P_DEFAULT) > 0) continue;
+    Handle created = m.group(path);
+    if (at == group.size())
+      m.numeric_attribute(created.get(), "time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &time, path);
+  }
+  Handle grp(m.check(H5Gopen2(m.file.get(), group.c_str(), H5P_DEFAULT), "cannot open " + group),
+             H5Gclose);
+  const std::vector<hsize_t> shape(dims.begin(), dims.end());
+  m.dataset(grp.get(), group, name.c_str(), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, shape, data.data(),
+            units.c_str());
+}
+
 void Hdf5Output::append_series(const SeriesRow& row) {
   QuietErrors quiet;
   Impl& m = *m_impl;

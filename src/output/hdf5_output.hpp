@@ -60,6 +60,14 @@ class Hdf5Output {
   void write_particles(int index, double t, const ParticleStore& particles,
                        const ParticleSelection& selection = {});
 
+  /// Writes the dataset `group`/`name` of doubles, shape `dims` (C order, last index fastest),
+  /// with attribute `units`; `group` (an absolute path such as "/planes/00003/xz") and any
+  /// missing parents are created, the new group with attribute `time` [s]. For the derived
+  /// outputs (planes, synthetic measurements) whose layout docs/output.md lists.
+  void write_array(const std::string& group, const std::string& name,
+                   const std::vector<std::size_t>& dims, const std::vector<double>& data,
+                   const std::string& units, double time);
+
   /// Appends one row to every /series dataset (n_out must have one entry per outlet).
   void append_series(const SeriesRow& row);
 

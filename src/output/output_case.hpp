@@ -1,0 +1,12 @@
+#pragma once
+// Reading the output keys of a coupled case ([output], [output.planes], [output.laser],
+// [output.piv]); every key and default is listed in docs/output.md.
+#include "src/gas/grid.hpp"
+#include "src/io/case_file.hpp"
+#include "src/output/run_output.hpp"
+
+namespace pollen::output {
+
+OutputSpec read_output_spec(CaseFile& f, const gas::Grid& grid);
+
+}  // namespace pollen::output
