@@ -29,6 +29,7 @@ add_library(pollen_core STATIC
   output/output_case.cpp
   dem/dem_checkpoint.cpp
   gas/gas_checkpoint.cpp
+  gas/gas_state_file.cpp
   util/state_hash.cpp
   util/peak_rss.cpp
   measure/laser_absorbance.cpp

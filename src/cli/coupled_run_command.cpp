@@ -14,6 +14,7 @@
 #include "src/coupling/coupled_case.hpp"
 #include "src/coupling/coupled_system.hpp"
 #include "src/dem/layer_generator.hpp"
+#include "src/gas/gas_state_file.hpp"
 #include "src/gas/probes.hpp"
 #include "src/util/peak_rss.hpp"
 #include "src/util/write_text.hpp"
@@ -81,6 +82,9 @@ void run_coupled_case(CaseFile& file, const std::filesystem::path& out, int thre
           fmt::format("the particle-free initial flow did not converge in gas.max_iterations = {}",
                       c.gas.max_iterations));
     log.line("  ... converged in {} iterations ({:.1f} s)", gas->steps(), seconds());
+  } else if (c.initial_gas == InitialGas::from_run) {
+    gas::read_gas_state(c.initial_gas_run, gas::gas_state_key(file, c.gas.settings), *gas);
+    log.line("  initial gas: the particle-free flow of {}", gas::gas_state_path(c.initial_gas_run).string());
   } else {
     log.line("  initial gas: at rest");
   }

@@ -8,6 +8,7 @@
 
 #include "src/gas/gas_case.hpp"
 #include "src/gas/gas_solver.hpp"
+#include "src/gas/gas_state_file.hpp"
 #include "src/gas/probes.hpp"
 #include "src/util/peak_rss.hpp"
 #include "src/util/write_text.hpp"
@@ -140,7 +141,9 @@ void run_gas_case(CaseFile& file, const std::filesystem::path& out, int threads)
     throw;
   }
   write_outputs(out, c, solver, "converged", last, seconds(), iterations);
-  fmt::print("wrote {}/summary.json, case_resolved.toml and {} probe file(s) in {:.1f} s\n",
+  // For coupled runs that start from this flow (coupling.initial_gas = "from_run").
+  gas::write_gas_state(out, gas::gas_state_key(file, c.settings), solver);
+  fmt::print("wrote {}/summary.json, case_resolved.toml, gas_state.bin and {} probe file(s) in {:.1f} s\n",
              out.string(), c.probes.size(), seconds());
 }
 

@@ -1,7 +1,8 @@
 #include "src/coupling/checkpoint.hpp"
 
+#include "src/util/atomic_binary_file.hpp"
+
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <cstdio>
 #include <memory>
@@ -13,9 +14,6 @@ namespace {
 constexpr std::uint32_t kFormat = 1;
 constexpr char kMagic[] = "pollen checkpoint";
 
-struct FileCloser {
-  void operator()(std::FILE* f) const { std::fclose(f); }
-};
 }  // namespace
 
 std::filesystem::path checkpoint_path(const std::filesystem::path& dir) {
@@ -24,23 +22,15 @@ std::filesystem::path checkpoint_path(const std::filesystem::path& dir) {
 
 void write_checkpoint(const std::filesystem::path& dir, const std::string& case_text,
                       const CoupledSystem& sys, const RunCounters& counters) {
-  const auto final_path = checkpoint_path(dir);
-  const auto tmp_path = dir / "checkpoint.bin.tmp";
-  std::unique_ptr<std::FILE, FileCloser> f(std::fopen(tmp_path.c_str(), "wb"));
-  if (!f) throw std::runtime_error("cannot write the checkpoint " + tmp_path.string());
-  BinaryWriter out(f.get());
-  out.text("magic", kMagic);
-  out.value("format", kFormat);
-  out.text("case", case_text);
-  out.value("run.runout_bytes", counters.runout_bytes);
-  out.value("run.gas_steps_not_converged", counters.gas_steps_not_converged);
-  out.value("run.next_checkpoint", counters.next_checkpoint);
-  sys.save_state(out);
-  out.finish();
-  if (std::fflush(f.get()) != 0 || fsync(fileno(f.get())) != 0)
-    throw std::runtime_error("cannot flush the checkpoint " + tmp_path.string());
-  f.reset();
-  std::filesystem::rename(tmp_path, final_path);  // atomic on POSIX file systems
+  write_binary_atomically(checkpoint_path(dir), [&](BinaryWriter& out) {
+    out.text("magic", kMagic);
+    out.value("format", kFormat);
+    out.text("case", case_text);
+    out.value("run.runout_bytes", counters.runout_bytes);
+    out.value("run.gas_steps_not_converged", counters.gas_steps_not_converged);
+    out.value("run.next_checkpoint", counters.next_checkpoint);
+    sys.save_state(out);
+  });
 }
 
 namespace {
@@ -49,8 +39,7 @@ std::unique_ptr<std::FILE, FileCloser> open_checkpoint(const std::filesystem::pa
                                                        const std::string& case_text,
                                                        std::unique_ptr<BinaryReader>& reader) {
   const auto path = checkpoint_path(dir);
-  std::unique_ptr<std::FILE, FileCloser> f(std::fopen(path.c_str(), "rb"));
-  if (!f) throw std::runtime_error("no checkpoint to restart from: " + path.string());
+  auto f = open_binary(path, "no checkpoint to restart from");
   reader = std::make_unique<BinaryReader>(f.get(), path.string());
   BinaryReader& in = *reader;
   if (in.text("magic") != kMagic) in.fail("not a pollen checkpoint");

@@ -86,8 +86,11 @@ CoupledCase read_coupled_case(CaseFile& f) {
     c.initial_gas = InitialGas::established;
   } else if (initial == "at_rest") {
     c.initial_gas = InitialGas::at_rest;
+  } else if (initial == "from_run") {
+    c.initial_gas = InitialGas::from_run;
+    c.initial_gas_run = f.string("coupling.initial_gas_run");
   } else {
-    f.fail("coupling.initial_gas", "expected \"established\" or \"at_rest\"");
+    f.fail("coupling.initial_gas", "expected \"established\", \"at_rest\" or \"from_run\"");
   }
   c.runout_interval = f.number("output.runout_interval", 0.1, 1e-9, 1e9);
   // Checkpoints (restart): every 0.1 s of simulated time by default, and at the end.

@@ -274,8 +274,8 @@ std::string CaseFile::resolved_toml() const {
   return out.str();
 }
 
-std::string CaseFile::resolved_toml_without(const std::vector<std::string>& keys) const {
-  toml::table t = m_resolved;
+namespace {
+void erase_keys(toml::table& t, const std::vector<std::string>& keys) {
   for (const auto& key : keys) {
     toml::table* table = &t;
     std::string rest = key;
@@ -285,6 +285,23 @@ std::string CaseFile::resolved_toml_without(const std::vector<std::string>& keys
     }
     if (table) table->erase(rest);
   }
+}
+}  // namespace
+
+std::string CaseFile::resolved_toml_without(const std::vector<std::string>& keys) const {
+  toml::table t = m_resolved;
+  erase_keys(t, keys);
+  std::ostringstream out;
+  out << t;
+  return out.str();
+}
+
+std::string CaseFile::resolved_tables(const std::vector<std::string>& tables,
+                                      const std::vector<std::string>& without) const {
+  toml::table t;
+  for (const auto& name : tables)
+    if (const auto* node = m_resolved.get(name)) t.insert(name, *node);
+  erase_keys(t, without);
   std::ostringstream out;
   out << t;
   return out.str();

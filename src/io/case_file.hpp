@@ -53,6 +53,9 @@ class CaseFile {
   std::string resolved_toml() const;
   /// The same, less the given dotted keys (e.g. "time.t_end").
   std::string resolved_toml_without(const std::vector<std::string>& keys) const;
+  /// Only the given top-level tables, less the given dotted keys.
+  std::string resolved_tables(const std::vector<std::string>& tables,
+                              const std::vector<std::string>& without) const;
   const std::string& name() const { return m_name; }
 
   /// Error for `key` with the file and line prefix.

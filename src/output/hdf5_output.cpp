@@ -400,7 +400,7 @@ void Hdf5Output::write_array(const std::string& group, const std::string& name,
     path = group.substr(0, at);
     if (H5Lexists(m.file.get(), path.c_str(), H5P_DEFAULT) > 0) continue;
     Handle created = m.group(path);
-    if (at == group.size())
+    if (path.find('/', 1) != std::string::npos)  // a snapshot's group, not a top-level one
       m.numeric_attribute(created.get(), "time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &time, path);
   }
   Handle grp(m.check(H5Gopen2(m.file.get(), group.c_str(), H5P_DEFAULT), "cannot open " + group),

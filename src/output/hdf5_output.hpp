@@ -62,7 +62,8 @@ class Hdf5Output {
 
   /// Writes the dataset `group`/`name` of doubles, shape `dims` (C order, last index fastest),
   /// with attribute `units`; `group` (an absolute path such as "/planes/00003/xz") and any
-  /// missing parents are created, the new group with attribute `time` [s]. For the derived
+  /// missing parents are created, every new group below the top level with attribute `time`
+  /// [s]. For the derived
   /// outputs (planes, synthetic measurements) whose layout docs/output.md lists.
   void write_array(const std::string& group, const std::string& name,
                    const std::vector<std::size_t>& dims, const std::vector<double>& data,

@@ -106,7 +106,7 @@ class BinaryReader {
       fail("the closing checksum does not match (the file is damaged or incomplete)");
   }
   [[noreturn]] void fail(const std::string& what) const {
-    throw std::runtime_error("checkpoint " + m_file + ": " + what);
+    throw std::runtime_error(m_file + ": " + what);
   }
 
  private:
