@@ -55,3 +55,8 @@ target_link_libraries(test_output PRIVATE HDF5::HDF5)
 add_test(NAME RestartCli.ContinuesBitForBit
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart_cli.sh $<TARGET_FILE:pollen>)
 set_tests_properties(RestartCli.ContinuesBitForBit PROPERTIES LABELS io TIMEOUT 600)
+# scripts/make_figures.py on a small real run: every figure written, a valid PNG of sensible
+# size, referenced by report.md (docs/figures.md); needs /usr/bin/python3 with matplotlib, h5py.
+add_test(NAME Figures.ToolWritesEveryFigure
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/figures_test.sh $<TARGET_FILE:pollen>)
+set_tests_properties(Figures.ToolWritesEveryFigure PROPERTIES LABELS io TIMEOUT 900)
