@@ -166,7 +166,7 @@ def centres(e):
 # ---------------------------------------------------------------- figures
 
 def save(fig, fig_dir, name):
-    fig.savefig(os.path.join(fig_dir, name), dpi=DPI)
+    fig.savefig(os.path.join(fig_dir, name), dpi=DPI, bbox_inches="tight")
     plt.close(fig)
     return name
 
@@ -174,11 +174,15 @@ def save(fig, fig_dir, name):
 def fig_runout(runs, fig_dir):
     fig, ax = plt.subplots(figsize=(8, 5))
     t_max = 0.0
+    descriptions = [run.description for run in runs]
     for run in runs:
         t, r = run.runout.get("t"), run.runout.get("R_out")
         if t is None or r is None or len(t) == 0:
             continue
-        ax.plot(t, r, "o-", ms=4, label=run.description)
+        label = run.description
+        if descriptions.count(label) > 1:  # the same case twice: tell them apart
+            label += f" [{run.name}]"
+        ax.plot(t, r, "o-", ms=4, label=label)
         t_max = max(t_max, float(np.nanmax(t)))
     for label, value, dashes in PAPER_PLATEAUS:
         ax.axhline(value, ls=dashes, lw=1.2, color="0.25", label=label)
@@ -188,7 +192,7 @@ def fig_runout(runs, fig_dir):
     ax.set_ylabel("run-out rate R_out [%]")
     ax.set_title("Run-out rate R_out(t) (paper Eq. 8, Fig. 6)")
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8, loc="lower right")
+    ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.15), ncol=1)
     fig.tight_layout()
     return save(fig, fig_dir, "runout.png")
 
@@ -212,7 +216,7 @@ def plane_title(run, plane, t, sf, count):
     n = int(np.sum(count)) if count is not None else 0
     occupied = int(np.sum(np.asarray(sf) > 0))
     return (f"{run.description}\nsolid fraction, {plane}, t = {t:.3f} s "
-            f"({occupied} occupied bins, {n} parcels)")
+            f"({occupied} occupied bins, {n} parcels in the one-cell slab)")
 
 
 def fig_concentration_xz(run, h5, g, t, fig_dir):
@@ -522,11 +526,30 @@ def runout_table(run):
         cols.append("N_inside")
     lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
     for j in range(len(ro["t"])):
-        row = [f"{ro['t'][j]:.3f}", f"{ro['R_out'][j]:.2f}" if "R_out" in ro else "n/a"]
+        row = [f"{ro['t'][j]:.4f}", f"{ro['R_out'][j]:.2f}" if "R_out" in ro else "n/a"]
         row += [f"{ro[k][j]:.0f}" for k in outlets]
         if "N_inside" in ro:
             row.append(f"{ro['N_inside'][j]:.0f}")
         lines.append("| " + " | ".join(row) + " |")
+    return lines
+
+
+def combined_runout_table(runs):
+    """R_out [%] of every run side by side, rows matched by t rounded to 1 ms."""
+    table = {}
+    for k, run in enumerate(runs):
+        t, r = run.runout.get("t"), run.runout.get("R_out")
+        if t is None or r is None:
+            continue
+        for tj, rj in zip(t, r):
+            table.setdefault(round(float(tj), 3), [None] * len(runs))[k] = rj
+    if not table:
+        return ["(no runout.csv rows)"]
+    lines = ["| t [s] | " + " | ".join(f"R_out [%] `{r.name}`" for r in runs) + " |",
+             "|" + "---|" * (len(runs) + 1)]
+    for t in sorted(table):
+        cells = ["" if v is None else f"{v:.2f}" for v in table[t]]
+        lines.append(f"| {t:.3f} | " + " | ".join(cells) + " |")
     return lines
 
 
@@ -538,8 +561,7 @@ def write_report(runs, runout_png, per_run, fig_dir):
     L.append("The paper's values (the R_out plateaus of about 93 % for Case 2 and 91 % for "
              "Case 1, the concentration maps, vectors and absorbances) are shown as a "
              "**reference, not a target**: a reduced run (coarse-grained, shorter, thinner "
-             "layer) is not expected to reach them, and agreement is not a test of the "
-             "solver.")
+             "layer) need not reach them, and the figures are not tuned towards them.")
     L.append("")
     L.append("## Run-out rate")
     L.append("")
@@ -547,6 +569,8 @@ def write_report(runs, runout_png, per_run, fig_dir):
     L.append("")
     L.append("R_out(t) (paper Eq. 8) of every run, counted at the runout interval; dashed "
              "lines: the paper's plateaus (Fig. 6), a reference only.")
+    L.append("")
+    L.extend(combined_runout_table(runs))
     L.append("")
     for run in runs:
         figures, notes = per_run[run.name]
@@ -566,7 +590,7 @@ def write_report(runs, runout_png, per_run, fig_dir):
         if notes:
             L.append("")
         for name, caption in figures:
-            L.append(f"![{caption}]({name})")
+            L.append(f"![{name}]({name})")
             L.append("")
             L.append(f"*{name}*: {caption}")
             L.append("")
