@@ -342,7 +342,7 @@ def fig_absorbance(run, h5, g_yz, laser, t, fig_dir):
                       color="tab:orange", alpha=0.8)
         ax_right.plot(a_y, zb, "o-", color="tab:red", ms=4)
         for z in zb:
-            ax_map.axhline(z, color="white", lw=0.5, ls=":", alpha=0.8)
+            ax_map.axhline(z, color="0.35", lw=0.6, ls=":")
     ax_right.set_xlabel("A_L, beams along y")
     plt.setp(ax_right.get_yticklabels(), visible=False)
     ax_right.set_xlim(left=0.0)
@@ -353,7 +353,7 @@ def fig_absorbance(run, h5, g_yz, laser, t, fig_dir):
                      color="tab:cyan", alpha=0.8)
         ax_below.plot(yb, a_z, "o-", color="tab:blue", ms=4)
         for y in yb:
-            ax_map.axvline(y, color="white", lw=0.5, ls=":", alpha=0.8)
+            ax_map.axvline(y, color="0.35", lw=0.6, ls=":")
     ax_below.set_ylabel("A_L, beams along z")
     ax_below.set_xlabel("y [m]")
     ax_below.set_ylim(bottom=0.0)
