@@ -13,3 +13,7 @@ echo "Run-out rate R_out [%] (paper Eq. 8; the paper's plateaus: about 91 % Case
 printf '%8s %12s %12s\n' "t [s]" "Case 1" "Case 2"
 paste -d, <(cut -d, -f1,2 runs/demo_case1/runout.csv) <(cut -d, -f2 runs/demo_case2/runout.csv) |
   tail -n +2 | awk -F, '{printf "%8.3f %12.3f %12.3f\n", $1, $2, $3}'
+echo
+# Figures and a one-page report of both runs (docs/figures.md).
+/usr/bin/python3 scripts/make_figures.py runs/demo_case1 runs/demo_case2 --out runs/demo_figures
+echo "figures and report: runs/demo_figures/report.md"

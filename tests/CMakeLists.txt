@@ -60,3 +60,8 @@ set_tests_properties(RestartCli.ContinuesBitForBit PROPERTIES LABELS io TIMEOUT 
 add_test(NAME Figures.ToolWritesEveryFigure
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/figures_test.sh $<TARGET_FILE:pollen>)
 set_tests_properties(Figures.ToolWritesEveryFigure PROPERTIES LABELS io TIMEOUT 900)
+
+# coupling.initial_gas = "from_run": a coupled run starts from a gas-only run's saved flow.
+add_test(NAME GasStateCli.StartsFromAnEarlierRun
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gas_state_cli.sh $<TARGET_FILE:pollen>)
+set_tests_properties(GasStateCli.StartsFromAnEarlierRun PROPERTIES LABELS coupling TIMEOUT 600)
