@@ -84,7 +84,8 @@ void run_coupled_case(CaseFile& file, const std::filesystem::path& out, int thre
     log.line("  ... converged in {} iterations ({:.1f} s)", gas->steps(), seconds());
   } else if (c.initial_gas == InitialGas::from_run) {
     gas::read_gas_state(c.initial_gas_run, gas::gas_state_key(file, c.gas.settings), *gas);
-    log.line("  initial gas: the particle-free flow of {}", gas::gas_state_path(c.initial_gas_run).string());
+    log.line("  initial gas: the particle-free flow of {}",
+             gas::gas_state_path(c.initial_gas_run).string());
   } else {
     log.line("  initial gas: at rest");
   }
@@ -149,10 +150,16 @@ void run_coupled_case(CaseFile& file, const std::filesystem::path& out, int thre
     runout_print(header + ",N_inside\n");
     runout_row();
   }
+  double checkpoint_seconds = 0.0;
+  int checkpoints = 0;
   auto checkpoint = [&] {
+    const auto start = std::chrono::steady_clock::now();
     while (counters.next_checkpoint <= sys.time() + 0.5 * c.dem.config.dt)
       counters.next_checkpoint += c.checkpoint_interval;
     write_checkpoint(out, case_key, sys, counters);
+    checkpoint_seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ++checkpoints;
     log.file_only(
         fmt::format("checkpoint at t = {:.6f} s (step {})", sys.time(), sys.dem().steps()));
   };
@@ -249,6 +256,9 @@ void run_coupled_case(CaseFile& file, const std::filesystem::path& out, int thre
                   sys.inside(), rss_after_steps, c.coupling.dem_steps_per_gas_step, unconverged,
                   sys.dem_seconds(), sys.coupling_seconds(), h5 ? h5->seconds() : 0.0,
                   h5 ? h5->snapshots() : 0, c.dem.config.dt, c.dem.dt_tsuji, threads));
+  if (checkpoints > 0)
+    log.line("  checkpoints: {} ({:.2f} s, {:.1f} % of the stepping)", checkpoints,
+             checkpoint_seconds, 100.0 * checkpoint_seconds / std::max(wall, 1e-9));
   if (h5)
     log.line("  output: {} snapshots and the series in {} ({:.2f} s, {:.1f} % of the stepping)",
              h5->snapshots(), h5->path().filename().string(), h5->seconds(),

@@ -1,12 +1,12 @@
 #include "src/coupling/checkpoint.hpp"
 
-#include "src/util/atomic_binary_file.hpp"
-
 #include <fmt/format.h>
 
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
+
+#include "src/util/atomic_binary_file.hpp"
 
 namespace pollen::coupling {
 

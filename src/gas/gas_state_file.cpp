@@ -35,7 +35,8 @@ void write_gas_state(const std::filesystem::path& run_dir, const std::string& ke
 void read_gas_state(const std::filesystem::path& run_dir, const std::string& key,
                     GasSolver& solver) {
   const auto path = gas_state_path(run_dir);
-  auto f = open_binary(path, "coupling.initial_gas_run: no gas state (run the gas-only case first)");
+  auto f =
+      open_binary(path, "coupling.initial_gas_run: no gas state (run the gas-only case first)");
   BinaryReader in(f.get(), path.string());
   if (in.text("magic") != kMagic) in.fail("not a pollen gas state");
   if (const auto v = in.value<std::uint32_t>("format"); v != kFormat)

@@ -35,7 +35,7 @@ void write_binary_atomically(const std::filesystem::path& path, const Body& body
 
 /// Opens `path` for reading; `missing` is the message if it does not exist.
 inline std::unique_ptr<std::FILE, FileCloser> open_binary(const std::filesystem::path& path,
-                                                         const std::string& missing) {
+                                                          const std::string& missing) {
   std::unique_ptr<std::FILE, FileCloser> f(std::fopen(path.c_str(), "rb"));
   if (!f) throw std::runtime_error(missing + ": " + path.string());
   return f;

@@ -80,27 +80,10 @@ TEST(CoarseGrainCollision, RestitutionUnchangedAndContactTimeScalesWithAlpha) {
   }
 }
 
-// One parcel in a closed box of still air (20 mm cells), as the real-particle settling test
-// of test_coupling.cpp; after 0.1 s = 7.3 tau_p the velocity is within 7e-4 of terminal.
+// One parcel in the closed box of still air (20 mm cells) of the real-particle settling test
+// (tests/gas_support.hpp); after 0.1 s = 7.3 tau_p the velocity is within 7e-4 of terminal.
 double terminal_velocity(const CoarseGrain& cg) {
-  CaseFile f = CaseFile::parse(R"(
-[grid]
-cells = [3, 3, 6]
-size = [0.06, 0.06, 0.12]
-[gas]
-density = 1.205
-viscosity = 2.0e-5
-turbulence = "laminar"
-[gas.solver]
-tolerance = 1e-8
-max_outer_iterations = 200
-[body]
-gravity = [0.0, 0.0, -9.81]
-)",
-                               "still_air");
-  const gas::GasCase gc = gas::read_gas_case(f);
-  f.reject_unknown_keys();
-  auto gas = std::make_unique<gas::GasSolver>(gc.grid, gc.settings, gc.boundaries);
+  auto gas = test::still_air();
   const double d = cg.parcel_diameter(kD);
   ParticleStore p;
   p.add(0.03, 0.03, 0.11, 0.5 * d, sphere_mass(d, kRho), 0);

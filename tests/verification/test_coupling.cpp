@@ -17,29 +17,7 @@ namespace {
 
 constexpr double kD = 70e-6, kRhoP = 1000.0;
 
-// A closed box of still air (laminar), 20 mm cells: coarse enough that the particle's own
-// drag barely moves the gas around it (the induced velocity is about F / (3 pi mu h), under
-// 0.5 % of v_t), as an unresolved CFD-DEM code assumes.
-std::unique_ptr<gas::GasSolver> still_air(const std::string& extra = "") {
-  CaseFile f = CaseFile::parse(R"(
-[grid]
-cells = [3, 3, 6]
-size = [0.06, 0.06, 0.12]
-[gas]
-density = 1.205
-viscosity = 2.0e-5
-turbulence = "laminar"
-[gas.solver]
-tolerance = 1e-8
-max_outer_iterations = 200
-[body]
-gravity = [0.0, 0.0, -9.81]
-)" + extra,
-                               "still_air");
-  const gas::GasCase c = gas::read_gas_case(f);
-  f.reject_unknown_keys();
-  return std::make_unique<gas::GasSolver>(c.grid, c.settings, c.boundaries);
-}
+using test::still_air;
 
 DemConfig dem_config(const std::array<double, 3>& size, double gz) {
   DemConfig c;
