@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <functional>
 #include <stdexcept>
 
 #include "src/gas/cell_loops.hpp"
@@ -90,14 +89,8 @@ void CoupledSystem::couple() {
   }());
 }
 
-std::function<gas::SampleStencil(std::size_t, int)> CoupledSystem::stencil() const {
-  const ParticleStore& p = m_dem->particles();
-  const gas::Grid& g = m_gas->grid();
-  const GasVelocityAtParticle method = m_settings.gas_velocity;
-  const gas::Field& eps = m_void_fraction;
-  return [&p, &g, &eps, method](std::size_t i, int axis) {
-    return gas_velocity_stencil(g, method, axis, {p.x[i], p.y[i], p.z[i]}, eps);
-  };
+ParticleVelocityStencil CoupledSystem::stencil() const {
+  return {m_dem->particles(), m_gas->grid(), m_void_fraction, m_settings.gas_velocity};
 }
 
 double CoupledSystem::void_fraction_at(std::size_t i) const {

@@ -18,7 +18,6 @@
 // transpose: their totals are equal and opposite (to the float rounding of the stored F_i).
 // Both phases feel the same uniform body force of the accelerated frame.
 #include <cstdint>
-#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -105,7 +104,7 @@ class CoupledSystem {
   void compute_drag_coefficients();
   void compute_fluid_forces();
   /// The faces and weights through which particle i sees gas velocity component `axis`.
-  std::function<gas::SampleStencil(std::size_t, int)> stencil() const;
+  ParticleVelocityStencil stencil() const;
   double void_fraction_at(std::size_t i) const;
   void remove_particles_through_outlets();
 

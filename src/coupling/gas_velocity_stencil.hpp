@@ -39,6 +39,18 @@ inline gas::SampleStencil gas_velocity_stencil(const gas::Grid& g, GasVelocityAt
   return st;
 }
 
+/// The stencils of the particles of a store: what the deposit and the force loops call per
+/// particle and axis (a plain function object, no indirect call).
+struct ParticleVelocityStencil {
+  const ParticleStore& p;
+  const gas::Grid& g;
+  const gas::Field& eps;
+  GasVelocityAtParticle method;
+  gas::SampleStencil operator()(std::size_t i, int axis) const {
+    return gas_velocity_stencil(g, method, axis, {p.x[i], p.y[i], p.z[i]}, eps);
+  }
+};
+
 inline double gas_velocity(const gas::SampleStencil& st, const gas::Field& component) {
   double u = 0.0;
   for (int n = 0; n < st.points; ++n) u += st.weight[n] * component[st.index[n]];
