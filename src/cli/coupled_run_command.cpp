@@ -251,11 +251,13 @@ void run_coupled_case(CaseFile& file, const std::filesystem::path& out, int thre
                   "  \"dem_steps_per_gas_step\": {},\n  \"gas_steps_not_converged\": {},\n"
                   "  \"dem_seconds\": {:.6g},\n  \"coupling_seconds\": {:.6g},\n"
                   "  \"output_seconds\": {:.6g},\n  \"snapshots\": {},\n"
+                  "  \"checkpoint_seconds\": {:.6g},\n  \"checkpoints\": {},\n"
                   "  \"dt\": {:.6g},\n  \"dt_tsuji\": {:.6g},\n  \"threads\": {}\n}}\n",
                   n0, real0, steps, sys.time(), wall, particle_steps / wall, r_out, per_outlet,
                   sys.inside(), rss_after_steps, c.coupling.dem_steps_per_gas_step, unconverged,
                   sys.dem_seconds(), sys.coupling_seconds(), h5 ? h5->seconds() : 0.0,
-                  h5 ? h5->snapshots() : 0, c.dem.config.dt, c.dem.dt_tsuji, threads));
+                  h5 ? h5->snapshots() : 0, checkpoint_seconds, checkpoints, c.dem.config.dt,
+                  c.dem.dt_tsuji, threads));
   if (checkpoints > 0)
     log.line("  checkpoints: {} ({:.2f} s, {:.1f} % of the stepping)", checkpoints,
              checkpoint_seconds, 100.0 * checkpoint_seconds / std::max(wall, 1e-9));
