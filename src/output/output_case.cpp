@@ -33,6 +33,14 @@ OutputSpec read_output_spec(CaseFile& f, const gas::Grid& g) {
   s.interval = f.number("output.interval", s.interval, 0.0, 1e9);
   s.particle_stride =
       static_cast<std::size_t>(f.integer("output.particle_stride", 1, 1, 1000000000));
+  if (f.has("output.particle_region_lo") || f.has("output.particle_region_hi")) {
+    const auto lo = f.vec3("output.particle_region_lo", std::array<double, 3>{0.0, 0.0, 0.0});
+    const auto hi = f.vec3("output.particle_region_hi", g.size);
+    for (int a = 0; a < 3; ++a)
+      if (!(hi[a] > lo[a]))
+        f.fail("output.particle_region_hi", "must exceed output.particle_region_lo on every axis");
+    s.particle_region = ParticleSelection::Box{lo, hi};
+  }
   s.xz_plane_y = f.number("output.planes.xz_y", s.xz_plane_y, 0.0, g.size[1]);
   s.yz_plane_x = f.number("output.planes.yz_x", s.yz_plane_x, 0.0, g.size[0]);
 

@@ -60,6 +60,7 @@ void RunOutput::snapshot(const coupling::CoupledSystem& sys, bool piv) {
   m_file.write_gas(index, t, g, f, sys.gas().static_pressure());
   ParticleSelection selection;
   selection.stride = m_spec.particle_stride;
+  selection.region = m_spec.particle_region;
   m_file.write_particles(index, t, p, selection);
   const std::string id = fmt::format("{:05d}", index);
 

@@ -8,6 +8,7 @@
 // and a row of the time series with every runout.csv row.
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,7 +25,8 @@ struct OutputSpec {
   std::vector<double> times{0.037, 0.1, 0.185, 0.3, 0.33, 0.481};  // [s]
   double interval = 0.0;                                           // 0: times only [s]
   std::size_t particle_stride = 1;
-  double xz_plane_y = 0.04, yz_plane_x = 0.128;  // paper Tables 2 and 3 [m]
+  std::optional<ParticleSelection::Box> particle_region;  // only centres inside it, if given
+  double xz_plane_y = 0.04, yz_plane_x = 0.128;           // paper Tables 2 and 3 [m]
   measure::LaserTomographySpec laser;
   std::vector<double> piv_times{0.1, 0.3};  // paper Sec. 3.3 [s]
   measure::PivCamera camera;
