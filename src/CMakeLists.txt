@@ -28,6 +28,7 @@ add_library(pollen_core STATIC
   output/run_output.cpp
   output/output_case.cpp
   dem/dem_checkpoint.cpp
+  dem/dem_checkpoint_file.cpp
   gas/gas_checkpoint.cpp
   gas/gas_state_file.cpp
   util/state_hash.cpp

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# `pollen run --restart` continues a run bit for bit (issue: restart): the reduced demo run
+# `pollen run --restart` continues a run bit for bit: the reduced demo run
 # uninterrupted to 0.04 s against the same run stopped at 0.023 s (its end checkpoint lies
 # inside a coupling interval) and continued with time.t_end raised to 0.04 s. runout.csv and
 # particles_final.csv must be byte-identical; a restart with another case must be refused
@@ -25,4 +25,14 @@ if "$pollen" run "$case_file" "${common[@]}" --set time.t_end=0.05 --set contact
 fi
 grep -q "different case" "$work/refused.txt"
 cmp "$work/b/case_resolved.toml" "$work/resolved_before.toml"  # nothing overwritten
-echo "restart: runout.csv and particles_final.csv equal the uninterrupted run's; another case refused"
+# The same for a DEM-only case (cases/dem/layer_drop.toml, a thinner layer, 10 ms against
+# 5.5 ms continued to 10 ms): particles_final.csv and the state hash must be identical.
+dem_case="$(dirname "$0")/../cases/dem/layer_drop.toml"
+dem=(--set particles.layer.solid_fraction=0.05 --set output.checkpoint_interval=0.004 --threads 2)
+"$pollen" run "$dem_case" "${dem[@]}" --set time.t_end=0.01 --out "$work/da" > /dev/null
+"$pollen" run "$dem_case" "${dem[@]}" --set time.t_end=0.0055 --out "$work/db" > /dev/null
+"$pollen" run "$dem_case" "${dem[@]}" --set time.t_end=0.01 --restart "$work/db" > /dev/null
+cmp "$work/da/particles_final.csv" "$work/db/particles_final.csv"
+test "$(grep state_hash "$work/da/summary.json")" = "$(grep state_hash "$work/db/summary.json")"
+echo "restart: runout.csv and particles_final.csv equal the uninterrupted run's (coupled and"
+echo "DEM-only); another case refused"

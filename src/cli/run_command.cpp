@@ -15,6 +15,7 @@
 #include "src/cli/gas_run_command.hpp"
 #include "src/cli/population_line.hpp"
 #include "src/coupling/coupled_case.hpp"
+#include "src/dem/dem_checkpoint_file.hpp"
 #include "src/gas/gas_case.hpp"
 #include "src/io/dem_case.hpp"
 #include "src/util/peak_rss.hpp"
@@ -36,6 +37,8 @@ CaseFile load_case(const RunOptions& o, DemCase& dem) {
   CaseFile f = CaseFile::load(o.case_path);
   for (const auto& s : o.sets) f.set(s);
   dem = read_dem_case(f);
+  // Checkpoints (restart) every 0.1 s of simulated time by default, and at the end.
+  dem.checkpoint_interval = f.number("output.checkpoint_interval", 0.1, 0.0, 1e9);
   f.reject_unknown_keys();
   return f;
 }
@@ -70,40 +73,60 @@ void run_case(const RunOptions& o) {
                                                          : fresh_run_folder(o.case_path);
   if (CaseFile file = load_overridden(o); is_gas_only(file)) {
     if (!o.restart.empty())
-      throw std::runtime_error("--restart: only coupled CFD-DEM cases write checkpoints");
+      throw std::runtime_error("--restart: gas-only runs write no checkpoints");
     run_gas_case(file, out, threads);
     return;
   } else if (coupling::is_coupled_case(file)) {
     run_coupled_case(file, out, threads, o.restart);
     return;
   }
-  if (!o.restart.empty())
-    throw std::runtime_error("--restart: only coupled CFD-DEM cases write checkpoints");
   DemCase c;
   CaseFile f = load_case(o, c);
+  const bool restart = !o.restart.empty();
+  const std::string case_key = f.resolved_toml_without({"time.t_end"});
+  if (restart) check_dem_checkpoint_case(o.restart, case_key);  // before anything is written
   std::filesystem::create_directories(out);
   write_text(out / "case_resolved.toml", f.resolved_toml() + "\n");
 
   ParticleStore p;
-  generate_layer(c.layer, p);
-  const std::size_t n0 = p.size();
+  if (!restart) generate_layer(c.layer, p);
+  DemSystem dem(c.config, std::move(p));
+  if (restart) {
+    read_dem_checkpoint(o.restart, case_key, dem);
+    fmt::print("restarted from {}/checkpoint.bin at t = {:.6g} s (step {})\n", o.restart,
+               dem.time(), dem.steps());
+  }
+  const std::size_t n0 = dem.particles().size();
   fmt::print(
       "pollen run {}: {}\n  dt = {:.4g} s (Tsuji bound, paper Eq. 6: {:.4g} s), t_end = {} s, "
       "{} threads\n",
       o.case_path, population_line(n0, c.coarse_grain, c.real_diameter), c.config.dt, c.dt_tsuji,
       c.t_end, threads);
-  DemSystem dem(c.config, std::move(p));
   const auto steps = static_cast<std::uint64_t>(std::llround(c.t_end / c.config.dt));
+  if (dem.steps() > steps)
+    throw std::runtime_error(fmt::format(
+        "the checkpoint is at t = {:.6g} s, past time.t_end = {} s: raise time.t_end to go on",
+        dem.time(), c.t_end));
+  double next_checkpoint = c.checkpoint_interval;
+  while (c.checkpoint_interval > 0.0 && next_checkpoint <= dem.time() + 0.5 * c.config.dt)
+    next_checkpoint += c.checkpoint_interval;
   const bool tty = isatty(fileno(stdout));
   const auto t0 = std::chrono::steady_clock::now();
   auto last = t0;
-  for (std::uint64_t s = 0; s < steps; ++s) {
+  const std::uint64_t first = dem.steps();
+  for (std::uint64_t s = first; s < steps; ++s) {
     dem.step();
+    if (c.checkpoint_interval > 0.0 &&
+        (dem.time() + 0.5 * c.config.dt >= next_checkpoint || s + 1 == steps)) {
+      while (next_checkpoint <= dem.time() + 0.5 * c.config.dt)
+        next_checkpoint += c.checkpoint_interval;
+      write_dem_checkpoint(out, case_key, dem);
+    }
     const auto now = std::chrono::steady_clock::now();
     if (now - last > std::chrono::seconds(tty ? 1 : 10) || s + 1 == steps) {
       last = now;
       const double wall = std::chrono::duration<double>(now - t0).count();
-      const double rate = double(s + 1) / wall;
+      const double rate = double(s + 1 - first) / wall;
       fmt::print(
           "{}t = {:.5f} s  step {}/{}  {:.0f} steps/s  {:.3g} particle-steps/s  ETA {:.0f} s{}",
           tty ? "\r" : "", dem.time(), s + 1, steps, rate, rate * double(dem.particles().size()),
@@ -134,7 +157,7 @@ void run_case(const RunOptions& o) {
           "  \"dt\": {:.6g},\n  \"dt_tsuji\": {:.6g},\n  \"threads\": {},\n  \"state_hash\": "
           "\"{:016x}\"\n}}\n",
           n0, c.coarse_grain.real_count(n0), steps, dem.time(), wall,
-          double(n0) * double(steps) / wall, peak_rss_bytes(), dem.pair_contacts(), mean_x,
+          double(n0) * double(steps - first) / wall, peak_rss_bytes(), dem.pair_contacts(), mean_x,
           c.config.dt, c.dt_tsuji, threads, state_hash(q)));
   fmt::print("wrote {}/summary.json, particles_final.csv, case_resolved.toml\n", out.string());
 }

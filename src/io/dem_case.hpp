@@ -20,6 +20,7 @@ struct DemCase {
   double t_end = 0.0;          // [s]
   double dt_tsuji = 0.0;       // paper Eq. 6 for the simulated (parcel) particle [s]
   double max_dt_over_tsuji = 1.0;
+  double checkpoint_interval = 0.1;  // DEM-only runs: output.checkpoint_interval [s], 0: none
   std::string description;
 };
 
