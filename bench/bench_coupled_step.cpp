@@ -56,8 +56,8 @@ Fixture& fixture() {
 
 void report(benchmark::State& st, std::size_t particles, int steps) {
   st.counters["particles"] = double(particles);
-  st.counters["particle_steps/s"] = benchmark::Counter(
-      double(particles) * steps, benchmark::Counter::kIsIterationInvariantRate);
+  st.counters["particle_steps/s"] =
+      benchmark::Counter(double(particles) * steps, benchmark::Counter::kIsIterationInvariantRate);
 }
 
 void BM_DemOnly(benchmark::State& st) {

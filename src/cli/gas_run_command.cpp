@@ -143,8 +143,9 @@ void run_gas_case(CaseFile& file, const std::filesystem::path& out, int threads)
   write_outputs(out, c, solver, "converged", last, seconds(), iterations);
   // For coupled runs that start from this flow (coupling.initial_gas = "from_run").
   gas::write_gas_state(out, gas::gas_state_key(file, c.settings), solver);
-  fmt::print("wrote {}/summary.json, case_resolved.toml, gas_state.bin and {} probe file(s) in {:.1f} s\n",
-             out.string(), c.probes.size(), seconds());
+  fmt::print(
+      "wrote {}/summary.json, case_resolved.toml, gas_state.bin and {} probe file(s) in {:.1f} s\n",
+      out.string(), c.probes.size(), seconds());
 }
 
 }  // namespace pollen

@@ -15,7 +15,7 @@ namespace pollen::coupling {
 enum class InitialGas {
   established,  // the converged particle-free flow of the same case (CASE.md's default)
   at_rest,
-  from_run,     // that flow, read from an earlier gas-only run (gas_state_file.hpp)
+  from_run,  // that flow, read from an earlier gas-only run (gas_state_file.hpp)
 };
 
 struct CoupledCase {
@@ -23,11 +23,11 @@ struct CoupledCase {
   gas::GasCase gas;
   CouplingSettings coupling;
   InitialGas initial_gas = InitialGas::established;
-  std::string initial_gas_run;  // the gas-only run's folder, for InitialGas::from_run
-  double runout_interval = 0.1;  // R_out rows every this many seconds (paper Fig. 6) [s]
+  std::string initial_gas_run;       // the gas-only run's folder, for InitialGas::from_run
+  double runout_interval = 0.1;      // R_out rows every this many seconds (paper Fig. 6) [s]
   double checkpoint_interval = 0.1;  // checkpoint.bin every this much simulated time; 0: none [s]
-  bool particles_csv = true;     // particles_final.csv (default: only up to 1e6 particles)
-  output::OutputSpec output;     // run.h5 snapshots and series (docs/output.md)
+  bool particles_csv = true;         // particles_final.csv (default: only up to 1e6 particles)
+  output::OutputSpec output;         // run.h5 snapshots and series (docs/output.md)
 };
 
 /// A case file with both [grid] and [particles] is coupled.

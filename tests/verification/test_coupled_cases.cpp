@@ -34,7 +34,7 @@ const gas::GasFields& established_flow(const coupling::CoupledCase& c) {
 
 Reduced make_case(double a_x) {
   CaseFile f = test::shipped_case("cases/demo.toml");
-  f.set("particles.coarse_grain=1");  // real particles, but few:
+  f.set("particles.coarse_grain=1");             // real particles, but few:
   f.set("particles.layer.solid_fraction=2e-5");  // about 3,600
   f.set(fmt::format("body.frame_acceleration=[{}, 0.0, 0.0]", a_x));
   Reduced r;
