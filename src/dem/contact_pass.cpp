@@ -145,6 +145,12 @@ constexpr std::size_t kBatchTarget = 512;
 
 // Appends the touching pairs of particle i with partners in [j_lo, j_hi) to b (slots s .. of
 // i's list, which ascend); contacts that ended lose their history.
+//
+// kAllSlots: every slot is taken, touching or not (the contact law gives a pair found apart zero
+// force and drops its history, the same bits as skipping it, since adding +0.0 changes no sum
+// that enters a velocity): in a dense bed almost every slot touches, and the distance test would
+// cost more than the few pairs it saves.
+template <bool kAllSlots>
 [[gnu::always_inline]] inline std::uint32_t collect(const ParticleStore& p, NeighbourList& nl,
                                                     ContactPairs& b, std::uint32_t i,
                                                     std::uint32_t s, std::uint32_t s_end,
@@ -161,6 +167,18 @@ constexpr std::size_t kBatchTarget = 512;
   std::uint32_t* __restrict bs = b.slot.data();
   std::uint32_t* __restrict ended = b.ended.data();
   std::size_t count = b.count, ended_count = b.ended_count;
+  if constexpr (kAllSlots) {
+    for (; s < s_end; ++s) {
+      const std::uint32_t j = partner[s];
+      if (j >= j_hi) break;  // later ranges, then walls
+      bi[count] = i;
+      bj[count] = j;
+      bs[count] = s;
+      ++count;
+    }
+    b.count = count;
+    return s;
+  }
   for (; s < s_end; ++s) {
     const std::uint32_t j = partner[s];
     if (j >= j_hi) break;  // later ranges, then walls
@@ -193,10 +211,13 @@ constexpr std::size_t kBatchTarget = 512;
 #define POLLEN_PREFETCH_FAR 1
 #endif
 constexpr bool kPrefetchFar = POLLEN_PREFETCH_FAR;
-constexpr std::uint32_t kFarAhead = 64;  // particles
+constexpr std::uint32_t kFarAhead = 64;   // particles
+constexpr std::size_t kOwnersAhead = 16;  // entries of the active list
+constexpr unsigned kRecount = 15;         // steps between two counts of the touching share
 
 // Phase 1: collects the touching pairs of particles [first, ...) with partners below j_hi into
 // b until about kBatchTarget are found. Returns the end of the block.
+template <bool kAllSlots>
 [[gnu::noinline]] std::size_t find_touching(const ParticleStore& p, NeighbourList& nl,
                                             ContactPairs& b, const std::uint32_t* active,
                                             std::size_t first, std::size_t end,
@@ -206,10 +227,30 @@ constexpr std::uint32_t kFarAhead = 64;  // particles
   b.ended_count = 0;
   b.work_count = 0;
   std::uint32_t prefetched = 0;
+  std::uint32_t previous = active[first];
   for (; k < end && b.count < kBatchTarget; ++k) {
     const std::uint32_t i = active[k];
     const std::uint32_t s_begin = nl.offsets[i], s_end = nl.offsets[i + 1];
-    if (kPrefetchFar && s_end > s_begin && nl.partner[s_begin] < j_hi) {
+    // Sparse lists (a suspension: one particle in twenty has partners) make every owner and
+    // partner a cache miss whose latency the loop would wait for: fetch a few owners ahead,
+    // first their list offsets, then their positions and first partners' positions.
+    if (k + kOwnersAhead < end) {
+      const std::uint32_t far = active[k + kOwnersAhead];
+      __builtin_prefetch(nl.offsets.data() + far);
+      const std::uint32_t near = active[k + kOwnersAhead / 2];
+      const std::uint32_t s_near = nl.offsets[near];
+      __builtin_prefetch(nl.partner.data() + s_near);
+      for (const double* c : {p.x.data(), p.y.data(), p.z.data()}) __builtin_prefetch(c + near);
+      __builtin_prefetch(p.radius.data() + near);
+      const std::uint32_t j_near = nl.partner[nl.offsets[active[k + kOwnersAhead / 4]]];
+      if (j_near < j_hi) {
+        for (const double* c : {p.x.data(), p.y.data(), p.z.data()}) __builtin_prefetch(c + j_near);
+        __builtin_prefetch(p.radius.data() + j_near);
+      }
+    }
+    const bool dense = i - previous < 8;  // neighbouring owners: the streams prefetch
+    previous = i;
+    if (kPrefetchFar && dense && s_end > s_begin && nl.partner[s_begin] < j_hi) {
       // The farthest partners (the next plane of cells) advance with i as a second stream
       // per column, which the hardware prefetcher does not follow: one line per column ahead.
       std::uint32_t s = s_end;
@@ -225,7 +266,11 @@ constexpr std::uint32_t kFarAhead = 64;  // particles
       }
     }
     const std::size_t before = b.count;
-    const std::uint32_t stop = collect(p, nl, b, i, s_begin, s_end, j_hi);
+    const std::uint32_t stop = collect<kAllSlots>(p, nl, b, i, s_begin, s_end, j_hi);
+    if constexpr (!kAllSlots) {
+      b.slots_seen += stop - s_begin;
+      b.touching_seen += b.count - before;
+    }
     // Particles with something to add (touching pairs, pairs with later ranges, walls) are
     // the sums' work; the others keep the zero or the lower partners' sum already in p.f.
     if (b.count > before || stop < s_end) {
@@ -308,6 +353,20 @@ template <bool kForce>
   (void)last;
   (void)active;
   for (std::size_t m = 0; m < work_count; ++m) {
+    if (kForce && m + kOwnersAhead < work_count) {
+      // Walls: the wall contact reads the particle's whole state (sparse in a suspension).
+      const std::uint32_t ahead = work[m + kOwnersAhead];
+      const std::uint32_t s_last = offsets[ahead + 1] - 1;
+      if (offsets[ahead + 1] > offsets[ahead] && nl.partner[s_last] >= n) {
+        for (const double* c : {p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(),
+                                p.vz.data(), p.wx.data(), p.wy.data(), p.wz.data()})
+          __builtin_prefetch(c + ahead);
+        __builtin_prefetch(p.radius.data() + ahead);
+        __builtin_prefetch(nl.xi_x.data() + s_last);
+        __builtin_prefetch(nl.xi_y.data() + s_last);
+        __builtin_prefetch(nl.xi_z.data() + s_last);
+      }
+    }
     const std::uint32_t i = work[m];
     const std::uint32_t s_begin = offsets[i], s_end = offsets[i + 1];
     // No partner of its own: the sum is complete (contributions of lower partners) or the
@@ -467,7 +526,7 @@ void contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
         std::uint32_t s = nl.offsets[i];
         const std::uint32_t s_end = nl.offsets[i + 1];
         while (s < s_end && nl.partner[s] < bound[r]) ++s;
-        collect(p, nl, b, i, s, s_end, bound[r + 1]);
+        collect<false>(p, nl, b, i, s, s_end, bound[r + 1]);
       }
       drop_ended(nl, b);
       evaluate(p, nl, b, law, dt, uniform_inv_mass, nl.uniform_radius);
@@ -499,6 +558,12 @@ void contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
         for (const auto* list : {&nl.receivers, &nl.active}) {
           const auto [z_begin, z_end] = sub(*list);
           for (std::size_t z = z_begin; z < z_end; ++z) {
+            if (z + kOwnersAhead < z_end) {  // sparse lists: each line is a miss, fetch ahead
+              const std::uint32_t ahead = (*list)[z + kOwnersAhead];
+              for (double* c :
+                   {p.fx.data(), p.fy.data(), p.fz.data(), p.tx.data(), p.ty.data(), p.tz.data()})
+                __builtin_prefetch(c + ahead, 1);
+            }
             const std::uint32_t i = (*list)[z];
             p.fx[i] = p.fy[i] = p.fz[i] = 0.0;
             p.tx[i] = p.ty[i] = p.tz[i] = 0.0;
@@ -534,8 +599,22 @@ void contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
       }
       const auto [k_begin, k_end] = sub(nl.active);
       const std::uint32_t* act = nl.active.data();
+      // All slots or the touching ones, chosen by the last step's share of touching slots in
+      // this range (either gives the same bits).
+      // The share is measured by the touching search, so every kRecount-th step uses it.
+      if (b.all_slots_steps == 0) {
+        b.all_slots_steps =
+            (4 * b.touching_seen > 3 * b.slots_seen && b.slots_seen > 0) ? kRecount : 0;
+        b.touching_seen = b.slots_seen = 0;
+      } else {
+        --b.all_slots_steps;
+      }
+      const bool all_slots = scratch.slots == ContactScratch::Slots::kChosen
+                                 ? b.all_slots_steps > 0
+                                 : scratch.slots == ContactScratch::Slots::kAll;
       for (std::size_t first = k_begin; first < k_end;) {
-        const std::size_t last = find_touching(p, nl, b, act, first, k_end, e);
+        const std::size_t last = all_slots ? find_touching<true>(p, nl, b, act, first, k_end, e)
+                                           : find_touching<false>(p, nl, b, act, first, k_end, e);
         evaluate(p, nl, b, law, dt, uniform_inv_mass, nl.uniform_radius);
         // The torque pass reads the cross pairs with copies of the cursors; the force pass,
         // second, advances them.

@@ -20,6 +20,10 @@ struct ContactPairs {
   std::size_t ended_count = 0;
   std::vector<std::uint32_t> work;  // particles of the block with something to sum
   std::size_t work_count = 0;
+  // A range's share of touching slots (counted by the touching search) and the steps left
+  // that take all slots instead (contact_pass.cpp).
+  std::size_t slots_seen = 0, touching_seen = 0;
+  unsigned all_slots_steps = 0;
   void ensure(std::size_t pairs, std::size_t ended_slots) {
     if (i.size() < pairs || ended.size() < ended_slots) grow(pairs, ended_slots);
   }
@@ -31,6 +35,9 @@ struct ContactPairs {
 /// parallel ranges, evaluated before the ranges run).
 struct ContactScratch {
   std::size_t ranges = 0;  // parallel ranges; 0: one per thread (tests set others)
+  // Which slots the contact law sees: chosen per range from the share of touching slots, or
+  // (tests) always only the touching ones or always all. The results are the same bits.
+  enum class Slots { kChosen, kTouching, kAll } slots = Slots::kChosen;
   std::vector<ContactPairs> cross;
   std::vector<ContactPairs> own;  // per range: the pairs of its current block
   std::size_t bytes() const;

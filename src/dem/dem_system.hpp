@@ -57,6 +57,7 @@ class DemSystem {
   /// Number of contiguous ranges the contact pass cuts the particles into (0: one per
   /// thread). The results do not depend on it; tests check that.
   void set_contact_ranges(std::size_t ranges) { m_contact_scratch.ranges = ranges; }
+  void set_contact_slots(ContactScratch::Slots slots) { m_contact_scratch.slots = slots; }
   const NeighbourList& neighbours() const { return m_list; }
   NeighbourList& neighbours() { return m_list; }
   std::uint64_t steps() const { return m_steps; }
