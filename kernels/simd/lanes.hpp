@@ -92,6 +92,10 @@ template <class T>
 T load_widened(const float* p) {
   if constexpr (std::is_same_v<T, double>) {
     return static_cast<double>(*p);
+#if defined(__AVX__)
+  } else if constexpr (T::size == 4) {
+    return T(_mm256_cvtps_pd(_mm_loadu_ps(p)));
+#endif
   } else {
     return detail::from_lanes<T>([&](std::size_t k) { return static_cast<double>(p[k]); });
   }
@@ -102,6 +106,10 @@ template <class T>
 void store_narrowed(float* p, const T& v) {
   if constexpr (std::is_same_v<T, double>) {
     *p = static_cast<float>(v);
+#if defined(__AVX__)
+  } else if constexpr (T::size == 4) {
+    _mm_storeu_ps(p, _mm256_cvtpd_ps(v));  // round to nearest, as each scalar conversion
+#endif
   } else {
     alignas(64) double tmp[T::size];
     v.store_aligned(tmp);

@@ -2,12 +2,23 @@
 // Branch-free helpers that take the same spelling for double and xsimd::batch<double>.
 // xsimd 8.1 has scalar sqrt/min/max/fma but no scalar select: it is added here.
 #include <cmath>
+#include <cstdint>
+#include <type_traits>
 #include <xsimd/xsimd.hpp>
 
 namespace pollen::simd {
 
 using Batch = xsimd::batch<double>;
 inline constexpr std::size_t kWidth = Batch::size;
+/// Lanes of T: 1 for the scalar tail (double), kWidth for a Batch.
+template <class T>
+constexpr std::uint32_t width() {
+  if constexpr (std::is_same_v<T, double>) {
+    return 1;
+  } else {
+    return T::size;
+  }
+}
 
 inline double select(bool mask, double a, double b) {
   return mask ? a : b;

@@ -31,13 +31,14 @@ void ContactPairs::grow(std::size_t pairs, std::size_t ended_slots) {
   if (i.size() < pairs) {
     pairs = std::max(pairs, 2 * i.size());
     for (auto* v : {&i, &j, &slot}) v->resize(pairs);
-    for (auto* v : {&fx, &fy, &fz, &tx, &ty, &tz, &ux, &uy, &uz}) v->resize(pairs);
+    for (auto* v : {&fx, &fy, &fz, &tx, &ty, &tz, &ux, &uy, &uz, &nx, &ny, &nz, &overlap})
+      v->resize(pairs);
   }
   if (ended.size() < ended_slots) ended.resize(std::max(ended_slots, 2 * ended.size()));
 }
 
 std::size_t ContactPairs::bytes() const {
-  return i.capacity() * (3 * 4 + 9 * 8) + ended.capacity() * 4;
+  return i.capacity() * (3 * 4 + 13 * 8) + ended.capacity() * 4;
 }
 
 std::size_t ContactScratch::bytes() const {
@@ -54,20 +55,19 @@ struct Own {  // particle i's state
   double r, sqrt_m;  // sqrt(m) = sqrt(1 / inv_m)
 };
 
-// Evaluates pairs k .. k + width(T) of the batch and stores their force and torques.
+// The contact of pairs k .. k + width(T) of the batch, in two passes over the batch so that each
+// loop body is a short dependency chain (the square root and division of the normal do not
+// hold up the rest of the law): first the normal and the overlap, stored, then the law.
 // kUniformMass: every particle has the inverse mass `uniform_inv_mass`, so sqrt(m_eff) of a pair
 // is one constant (the same bits the general path computes) and two gathers, a sqrt and a
 // division per pair are saved. Lanes are independent and the vector body rounds exactly as the
 // scalar tail (only + - * / sqrt and selects), so which lane or tail a pair lands in does not
 // change its result.
-template <class T, bool kUniformMass, bool kPartnerTorque>
-[[gnu::always_inline]] inline void pair_contacts(const ParticleStore& p, NeighbourList& nl,
-                                                 ContactPairs& b, std::size_t k,
-                                                 const LinearSpringDashpot::Coefficients& law,
-                                                 double dt, double uniform_inv_mass) {
+template <class T>
+[[gnu::always_inline]] inline void pair_normals(const ParticleStore& p, ContactPairs& b,
+                                                std::size_t k) {
   const std::uint32_t* i = b.i.data() + k;
   const std::uint32_t* j = b.j.data() + k;
-  const std::uint32_t* slot = b.slot.data() + k;
   using simd::gather;
   const Vec3<T> dx{gather<T>(p.x.data(), i) - gather<T>(p.x.data(), j),
                    gather<T>(p.y.data(), i) - gather<T>(p.y.data(), j),
@@ -78,7 +78,27 @@ template <class T, bool kUniformMass, bool kPartnerTorque>
   const T dist = simd::sqrt(dist2);
   const T inv_dist = simd::select(dist2 > T(0.0), T(1.0) / dist, T(0.0));  // coincident: no normal
   const Vec3<T> n = inv_dist * dx;
-  const T delta = r_i + r_j - dist;
+  const simd::Lane<T> lane{k};
+  lane.store(b.nx.data(), n.x);
+  lane.store(b.ny.data(), n.y);
+  lane.store(b.nz.data(), n.z);
+  lane.store(b.overlap.data(), r_i + r_j - dist);
+}
+
+template <class T, bool kUniformMass, bool kPartnerTorque>
+[[gnu::always_inline]] inline void pair_contacts(const ParticleStore& p, NeighbourList& nl,
+                                                 ContactPairs& b, std::size_t k,
+                                                 const LinearSpringDashpot::Coefficients& law,
+                                                 double dt, double uniform_inv_mass) {
+  const std::uint32_t* i = b.i.data() + k;
+  const std::uint32_t* j = b.j.data() + k;
+  const std::uint32_t* slot = b.slot.data() + k;
+  using simd::gather;
+  const simd::Lane<T> lane{k};
+  const Vec3<T> n{lane.load(b.nx.data()), lane.load(b.ny.data()), lane.load(b.nz.data())};
+  const T delta = lane.load(b.overlap.data());
+  const T r_i = gather<T>(p.radius.data(), i);
+  const T r_j = gather<T>(p.radius.data(), j);
 
   // Velocity of i's surface relative to j's at the contact point:
   //   v_rel = (v_i - v_j) - (r_i w_i + r_j w_j) x n
@@ -98,14 +118,29 @@ template <class T, bool kUniformMass, bool kPartnerTorque>
         T(1.0) / simd::sqrt(gather<T>(p.inv_mass.data(), i) + gather<T>(p.inv_mass.data(), j));
   }
 
-  Vec3<T> xi{gather<T>(nl.xi_x.data(), slot), gather<T>(nl.xi_y.data(), slot),
-             gather<T>(nl.xi_z.data(), slot)};
+  // Slots ascend through the batch; where a vector's are consecutive (all slots of a dense
+  // bed), the stretch is one load and one store per component instead of a gather and scatter.
+  const bool consecutive = slot[simd::width<T>() - 1] - slot[0] == simd::width<T>() - 1;
+  Vec3<T> xi;
+  if (consecutive) {
+    xi = {simd::load_widened<T>(nl.xi_x.data() + slot[0]),
+          simd::load_widened<T>(nl.xi_y.data() + slot[0]),
+          simd::load_widened<T>(nl.xi_z.data() + slot[0])};
+  } else {
+    xi = {gather<T>(nl.xi_x.data(), slot), gather<T>(nl.xi_y.data(), slot),
+          gather<T>(nl.xi_z.data(), slot)};
+  }
   const auto res =
       LinearSpringDashpot::evaluate(law, delta > T(0.0), n, delta, sqrt_m_eff, r_i, v_rel, xi, dt);
-  simd::scatter_narrowed(nl.xi_x.data(), slot, xi.x);
-  simd::scatter_narrowed(nl.xi_y.data(), slot, xi.y);
-  simd::scatter_narrowed(nl.xi_z.data(), slot, xi.z);
-  const simd::Lane<T> lane{k};
+  if (consecutive) {
+    simd::store_narrowed(nl.xi_x.data() + slot[0], xi.x);
+    simd::store_narrowed(nl.xi_y.data() + slot[0], xi.y);
+    simd::store_narrowed(nl.xi_z.data() + slot[0], xi.z);
+  } else {
+    simd::scatter_narrowed(nl.xi_x.data(), slot, xi.x);
+    simd::scatter_narrowed(nl.xi_y.data(), slot, xi.y);
+    simd::scatter_narrowed(nl.xi_z.data(), slot, xi.z);
+  }
   lane.store(b.fx.data(), res.force.x);
   lane.store(b.fy.data(), res.force.y);
   lane.store(b.fz.data(), res.force.z);
@@ -234,7 +269,7 @@ template <bool kAllSlots>
     // Sparse lists (a suspension: one particle in twenty has partners) make every owner and
     // partner a cache miss whose latency the loop would wait for: fetch a few owners ahead,
     // first their list offsets, then their positions and first partners' positions.
-    if (k + kOwnersAhead < end) {
+    if (k + kOwnersAhead < end && active[k + kOwnersAhead] - i > 4 * kOwnersAhead) {
       const std::uint32_t far = active[k + kOwnersAhead];
       __builtin_prefetch(nl.offsets.data() + far);
       const std::uint32_t near = active[k + kOwnersAhead / 2];
@@ -290,8 +325,11 @@ template <bool kUniformMass, bool kPartnerTorque>
   // A local copy: stores through the pair buffers cannot alias it, so its derived constants
   // (1 / k_t, ...) are computed once, not per vector.
   const LinearSpringDashpot::Coefficients c = law;
-  std::size_t k = 0;
   const std::size_t count = b.count;
+  std::size_t k = 0;
+  for (; k + simd::kWidth <= count; k += simd::kWidth) pair_normals<simd::Batch>(p, b, k);
+  for (; k < count; ++k) pair_normals<double>(p, b, k);
+  k = 0;
   for (; k + simd::kWidth <= count; k += simd::kWidth)
     pair_contacts<simd::Batch, kUniformMass, kPartnerTorque>(p, nl, b, k, c, dt, uniform_inv_mass);
   for (; k < count; ++k)

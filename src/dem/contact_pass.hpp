@@ -12,9 +12,10 @@ namespace pollen {
 /// Touching pairs with their evaluated contact (structure of arrays, `count` entries used).
 struct ContactPairs {
   std::vector<std::uint32_t> i, j, slot;
-  std::vector<double> fx, fy, fz;  // force on i [N]; j gets the opposite
-  std::vector<double> tx, ty, tz;  // torque on i [N m]
-  std::vector<double> ux, uy, uz;  // torque on j [N m] (not filled for equal radii: = t)
+  std::vector<double> fx, fy, fz;           // force on i [N]; j gets the opposite
+  std::vector<double> tx, ty, tz;           // torque on i [N m]
+  std::vector<double> ux, uy, uz;           // torque on j [N m] (not filled for equal radii: = t)
+  std::vector<double> nx, ny, nz, overlap;  // unit normal j -> i and overlap [m] (first pass)
   std::size_t count = 0;
   std::vector<std::uint32_t> ended;  // slots found apart (their history is dropped)
   std::size_t ended_count = 0;
