@@ -63,7 +63,17 @@ struct Own {  // particle i's state
 // division per pair are saved. Lanes are independent and the vector body rounds exactly as the
 // scalar tail (only + - * / sqrt and selects), so which lane or tail a pair lands in does not
 // change its result.
-template <class T>
+// kUniformRadius: every particle has the radius p.radius[0] (two gathers fewer per pass).
+template <class T, bool kUniformRadius>
+[[gnu::always_inline]] inline T radius_of(const ParticleStore& p, const std::uint32_t* idx) {
+  if constexpr (kUniformRadius) {
+    return T(double(p.radius[0]));
+  } else {
+    return simd::gather<T>(p.radius.data(), idx);
+  }
+}
+
+template <class T, bool kUniformRadius>
 [[gnu::always_inline]] inline void pair_normals(const ParticleStore& p, ContactPairs& b,
                                                 std::size_t k) {
   const std::uint32_t* i = b.i.data() + k;
@@ -72,8 +82,8 @@ template <class T>
   const Vec3<T> dx{gather<T>(p.x.data(), i) - gather<T>(p.x.data(), j),
                    gather<T>(p.y.data(), i) - gather<T>(p.y.data(), j),
                    gather<T>(p.z.data(), i) - gather<T>(p.z.data(), j)};
-  const T r_i = gather<T>(p.radius.data(), i);
-  const T r_j = gather<T>(p.radius.data(), j);
+  const T r_i = radius_of<T, kUniformRadius>(p, i);
+  const T r_j = radius_of<T, kUniformRadius>(p, j);
   const T dist2 = dot(dx, dx);
   const T dist = simd::sqrt(dist2);
   const T inv_dist = simd::select(dist2 > T(0.0), T(1.0) / dist, T(0.0));  // coincident: no normal
@@ -97,8 +107,9 @@ template <class T, bool kUniformMass, bool kPartnerTorque>
   const simd::Lane<T> lane{k};
   const Vec3<T> n{lane.load(b.nx.data()), lane.load(b.ny.data()), lane.load(b.nz.data())};
   const T delta = lane.load(b.overlap.data());
-  const T r_i = gather<T>(p.radius.data(), i);
-  const T r_j = gather<T>(p.radius.data(), j);
+  // Equal radii (no partner torque of its own) need no gathers.
+  const T r_i = radius_of<T, !kPartnerTorque>(p, i);
+  const T r_j = radius_of<T, !kPartnerTorque>(p, j);
 
   // Velocity of i's surface relative to j's at the contact point:
   //   v_rel = (v_i - v_j) - (r_i w_i + r_j w_j) x n
@@ -248,7 +259,7 @@ template <bool kAllSlots>
 constexpr bool kPrefetchFar = POLLEN_PREFETCH_FAR;
 constexpr std::uint32_t kFarAhead = 64;   // particles
 constexpr std::size_t kOwnersAhead = 16;  // entries of the active list
-constexpr unsigned kRecount = 15;         // steps between two counts of the touching share
+constexpr unsigned kRecount = 63;         // steps between two counts of the touching share
 
 // Phase 1: collects the touching pairs of particles [first, ...) with partners below j_hi into
 // b until about kBatchTarget are found. Returns the end of the block.
@@ -327,8 +338,9 @@ template <bool kUniformMass, bool kPartnerTorque>
   const LinearSpringDashpot::Coefficients c = law;
   const std::size_t count = b.count;
   std::size_t k = 0;
-  for (; k + simd::kWidth <= count; k += simd::kWidth) pair_normals<simd::Batch>(p, b, k);
-  for (; k < count; ++k) pair_normals<double>(p, b, k);
+  for (; k + simd::kWidth <= count; k += simd::kWidth)
+    pair_normals<simd::Batch, !kPartnerTorque>(p, b, k);
+  for (; k < count; ++k) pair_normals<double, !kPartnerTorque>(p, b, k);
   k = 0;
   for (; k + simd::kWidth <= count; k += simd::kWidth)
     pair_contacts<simd::Batch, kUniformMass, kPartnerTorque>(p, nl, b, k, c, dt, uniform_inv_mass);
