@@ -102,8 +102,13 @@ void DemSystem::rebuild() {
   const auto& order = m_cells.order();
   const std::size_t n = m_cells.live_count();
 
-  m_new_of_old.assign(n_old, kRemoved);
-  for (std::size_t i = 0; i < n; ++i) m_new_of_old[order[i]] = static_cast<std::uint32_t>(i);
+  m_new_of_old.resize(n_old);
+  if (n < n_old) std::fill(m_new_of_old.begin(), m_new_of_old.end(), kRemoved);
+  // order is a permutation: every target is written by one i (no race).
+  parallel_for(tbb::blocked_range<std::size_t>(0, n, 1 << 14), [&](const auto& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i)
+      m_new_of_old[order[i]] = static_cast<std::uint32_t>(i);
+  });
 
   // One scratch column serves every permutation: double columns swap with it; 4-byte columns
   // are gathered into its bytes and copied back (memory per particle is a budget, see

@@ -40,14 +40,18 @@ double integrate(ParticleStore& p, const Vec3<double>& g, double dt) {
           lane.store(p.x.data(), drift(lane.load(p.x.data()), vx, dt));
           lane.store(p.y.data(), drift(lane.load(p.y.data()), vy, dt));
           lane.store(p.z.data(), drift(lane.load(p.z.data()), vz, dt));
-          const T inv_i = inverse_inertia(inv_m, lane.load(p.radius.data()));
+          // Without torque the rotation keeps its bits (w + dt * 0 = w: w is never -0, it
+          // starts at +0 and a sum that cancels rounds to +0), so a vector of particles with no
+          // torque (most of a suspension) skips reading and writing w: 200 -> 152 B/particle.
           const T zero(0.0);
-          lane.store(p.wx.data(),
-                     kick(lane.load(p.wx.data()), lane.load(p.tx.data()), inv_i, zero, dt));
-          lane.store(p.wy.data(),
-                     kick(lane.load(p.wy.data()), lane.load(p.ty.data()), inv_i, zero, dt));
-          lane.store(p.wz.data(),
-                     kick(lane.load(p.wz.data()), lane.load(p.tz.data()), inv_i, zero, dt));
+          const T tx = lane.load(p.tx.data()), ty = lane.load(p.ty.data()),
+                  tz = lane.load(p.tz.data());
+          if (simd::any((tx != zero) | (ty != zero) | (tz != zero))) {
+            const T inv_i = inverse_inertia(inv_m, lane.load(p.radius.data()));
+            lane.store(p.wx.data(), kick(lane.load(p.wx.data()), tx, inv_i, zero, dt));
+            lane.store(p.wy.data(), kick(lane.load(p.wy.data()), ty, inv_i, zero, dt));
+            lane.store(p.wz.data(), kick(lane.load(p.wz.data()), tz, inv_i, zero, dt));
+          }
           const T speed2 = vx * vx + vy * vy + vz * vz;
           // A non-finite speed must not vanish in the max (NaN compares false): count it as
           // infinite, which the caller reports.

@@ -37,6 +37,7 @@ void NeighbourList::clear_history() {
 
 namespace {
 constexpr std::size_t kCellsPerChunk = 512;
+constexpr std::size_t kParticlesPerChunk = 1 << 15;
 
 // Appends to `partners` the neighbours j > i of particle i found in the given rows, then its
 // walls.
@@ -89,21 +90,51 @@ void build_neighbour_list(const ParticleStore& p, const CellList& cells, const B
         for (std::uint32_t i = cells.cell_begin(c); i < cells.cell_end(c); ++i) {
           const std::size_t before = partners.size();
           find_partners(p, i, rows.data(), row_count, walls, skin, partners, n);
-          out.offsets[i + 1] = static_cast<std::uint32_t>(partners.size() - before);
+          out.offsets[i] = static_cast<std::uint32_t>(partners.size() - before);  // the count
         }
       }
     }
   });
-  // Exact sizes (memory per particle is a budget): counted first.
-  std::size_t n_active = 0;
-  for (std::uint32_t i = 0; i < n; ++i) n_active += out.offsets[i + 1] > 0;
+  // Exact sizes (memory per particle is a budget): counted first, per fixed chunk of
+  // particles (the same result for any thread count), then the offsets' prefix sums.
+  const std::size_t p_chunks = (std::size_t{n} + kParticlesPerChunk - 1) / kParticlesPerChunk;
+  auto& chunk_active = scratch.chunk_counts;
+  auto& chunk_slots = scratch.chunk_slots;
+  chunk_active.assign(p_chunks + 1, 0);
+  chunk_slots.assign(p_chunks + 1, 0);
+  parallel_for(tbb::blocked_range<std::size_t>(0, p_chunks, 1), [&](const auto& r) {
+    for (std::size_t ch = r.begin(); ch != r.end(); ++ch) {
+      const std::size_t e = std::min<std::size_t>(n, (ch + 1) * kParticlesPerChunk);
+      std::uint32_t a = 0, slots = 0;
+      for (std::size_t i = ch * kParticlesPerChunk; i < e; ++i) {
+        a += out.offsets[i] > 0;
+        slots += out.offsets[i];
+      }
+      chunk_active[ch + 1] = a;
+      chunk_slots[ch + 1] = slots;
+    }
+  });
+  for (std::size_t ch = 0; ch < p_chunks; ++ch) {
+    chunk_active[ch + 1] += chunk_active[ch];
+    chunk_slots[ch + 1] += chunk_slots[ch];
+  }
+  const std::size_t n_active = chunk_active[p_chunks];
   out.active.clear();
   if (out.active.capacity() > 2 * n_active) out.active.shrink_to_fit();
-  out.active.reserve(n_active);
-  for (std::uint32_t i = 0; i < n; ++i) {
-    if (out.offsets[i + 1] > 0) out.active.push_back(i);  // still the count here
-    out.offsets[i + 1] += out.offsets[i];
-  }
+  out.active.resize(n_active);
+  parallel_for(tbb::blocked_range<std::size_t>(0, p_chunks, 1), [&](const auto& r) {
+    for (std::size_t ch = r.begin(); ch != r.end(); ++ch) {
+      const std::size_t e = std::min<std::size_t>(n, (ch + 1) * kParticlesPerChunk);
+      std::uint32_t a = chunk_active[ch], offset = chunk_slots[ch];
+      for (std::size_t i = ch * kParticlesPerChunk; i < e; ++i) {
+        const std::uint32_t count = out.offsets[i];
+        if (count > 0) out.active[a++] = static_cast<std::uint32_t>(i);
+        out.offsets[i] = offset;  // the count becomes the start, in place
+        offset += count;
+      }
+    }
+  });
+  out.offsets[n] = static_cast<std::uint32_t>(chunk_slots[p_chunks]);
   const std::size_t slots = out.offsets[n];
   out.partner.resize(slots);
   out.xi_x.resize(slots);
@@ -129,13 +160,28 @@ void build_neighbour_list(const ParticleStore& p, const CellList& cells, const B
         std::atomic_ref<std::uint8_t>(out.has_lower[out.partner[s]])
             .store(1, std::memory_order_relaxed);
   });
+  chunk_active.assign(p_chunks + 1, 0);
+  parallel_for(tbb::blocked_range<std::size_t>(0, p_chunks, 1), [&](const auto& r) {
+    for (std::size_t ch = r.begin(); ch != r.end(); ++ch) {
+      const std::size_t e = std::min<std::size_t>(n, (ch + 1) * kParticlesPerChunk);
+      std::uint32_t a = 0;
+      for (std::size_t i = ch * kParticlesPerChunk; i < e; ++i) a += out.has_lower[i];
+      chunk_active[ch + 1] = a;
+    }
+  });
+  for (std::size_t ch = 0; ch < p_chunks; ++ch) chunk_active[ch + 1] += chunk_active[ch];
+  const std::size_t n_receivers = chunk_active[p_chunks];
   out.receivers.clear();
-  std::size_t n_receivers = 0;
-  for (std::uint32_t i = 0; i < n; ++i) n_receivers += out.has_lower[i];
   if (out.receivers.capacity() > 2 * n_receivers) out.receivers.shrink_to_fit();
-  out.receivers.reserve(n_receivers);
-  for (std::uint32_t i = 0; i < n; ++i)
-    if (out.has_lower[i]) out.receivers.push_back(i);
+  out.receivers.resize(n_receivers);
+  parallel_for(tbb::blocked_range<std::size_t>(0, p_chunks, 1), [&](const auto& r) {
+    for (std::size_t ch = r.begin(); ch != r.end(); ++ch) {
+      const std::size_t e = std::min<std::size_t>(n, (ch + 1) * kParticlesPerChunk);
+      std::uint32_t a = chunk_active[ch];
+      for (std::size_t i = ch * kParticlesPerChunk; i < e; ++i)
+        if (out.has_lower[i]) out.receivers[a++] = static_cast<std::uint32_t>(i);
+    }
+  });
 
   out.max_span = parallel_reduce(
       tbb::blocked_range<std::uint32_t>(0, n, 4096), std::uint32_t{0},

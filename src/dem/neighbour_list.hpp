@@ -45,6 +45,7 @@ struct NeighbourList {
 
 struct NeighbourBuildScratch {
   std::vector<std::vector<std::uint32_t>> chunk_partners;
+  std::vector<std::uint32_t> chunk_counts, chunk_slots;  // per chunk of particles, then summed
 };
 
 /// Builds `out` for the cell-sorted particles `p` (binned in `cells`), carrying the tangential
