@@ -204,14 +204,15 @@ TEST(DragSimd, BatchLanesMatchScalar) {
   using B = simd::Batch;
   constexpr std::size_t W = B::size;
   // Void fractions on both sides of the switch, slips from 0 to past Re = 1000 (U = 300 m/s).
-  const std::array<double, 12> eps_in{1.0, 0.99, 0.95, 0.9,   0.85, 0.8,
-                                      0.7, 0.6,  0.45, 0.999, 0.81, 1.0};
-  const std::array<double, 12> u_in{0.0,   0.01, 0.1, 0.12, 1.0, 5.0,
-                                    300.0, 0.0,  2.0, 1e-9, 0.3, 300.0};
-  const std::array<double, 12> d_in{70e-6, 70e-6, 50e-6, 70e-6, 100e-6, 70e-6,
-                                    70e-6, 70e-6, 30e-6, 70e-6, 70e-6,  70e-6};
-  static_assert(12 % W == 0);
-  for (std::size_t i = 0; i < 12; i += W) {
+  // 16 cases: whole vectors for 2, 4 and 8 lanes (SSE2, AVX2, AVX-512 builds).
+  const std::array<double, 16> eps_in{1.0,  0.99,  0.95, 0.9, 0.85,  0.8,   0.7, 0.6,
+                                      0.45, 0.999, 0.81, 1.0, 0.799, 0.801, 0.5, 0.97};
+  const std::array<double, 16> u_in{0.0, 0.01, 0.1, 0.12,  1.0,  5.0,  300.0, 0.0,
+                                    2.0, 1e-9, 0.3, 300.0, 0.05, 0.05, 20.0,  0.7};
+  const std::array<double, 16> d_in{70e-6, 70e-6, 50e-6, 70e-6, 100e-6, 70e-6, 70e-6,  70e-6,
+                                    30e-6, 70e-6, 70e-6, 70e-6, 70e-6,  70e-6, 140e-6, 70e-6};
+  static_assert(eps_in.size() % W == 0);
+  for (std::size_t i = 0; i < eps_in.size(); i += W) {
     const B eps = B::load_unaligned(&eps_in[i]), u = B::load_unaligned(&u_in[i]),
             d = B::load_unaligned(&d_in[i]);
     alignas(64) double er[W], sw[W], sw265[W], wy[W], sn[W], df[W], bsw[W];
