@@ -38,7 +38,8 @@ void run_bench_dem(const BenchDemOptions& o) {
   // Timed: the steps only (re-sorts and list rebuilds included), like LIGGGHTS' "Loop time";
   // the first sort and list build are reported apart as setup.
   const auto t_setup = std::chrono::steady_clock::now();
-  DemSystem dem(w.config, std::move(w.particles));
+  auto dem_owner = std::make_unique<DemSystem>(w.config, std::move(w.particles));
+  DemSystem& dem = *dem_owner;
   // The same stages as DemSystem::step(), each timed (a clock read costs ~20 ns per stage, a
   // step of 1e6 particles milliseconds), so that a user sees where a workload spends its time.
   using Clock = std::chrono::steady_clock;

@@ -10,7 +10,9 @@
 namespace pollen {
 
 /// Touching pairs with their evaluated contact (structure of arrays, `count` entries used).
-struct ContactPairs {
+// Cache-line aligned: the per-range buffers sit side by side in one vector and their counters
+// are written per particle by different threads; sharing a line cost 13 % on the bed (2 threads).
+struct alignas(64) ContactPairs {
   std::vector<std::uint32_t> i, j, slot;
   std::vector<double> fx, fy, fz;           // force on i [N]; j gets the opposite
   std::vector<double> tx, ty, tz;           // torque on i [N m]

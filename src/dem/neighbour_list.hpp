@@ -44,7 +44,10 @@ struct NeighbourList {
 };
 
 struct NeighbourBuildScratch {
-  std::vector<std::vector<std::uint32_t>> chunk_partners;
+  // One line each: neighbouring chunks are filled by different threads (push_back writes the
+  // vector's end pointer per partner), which must not share a cache line.
+  struct alignas(64) Partners : std::vector<std::uint32_t> {};
+  std::vector<Partners> chunk_partners;
   std::vector<std::uint32_t> chunk_counts, chunk_slots;  // per chunk of particles, then summed
 };
 
