@@ -40,22 +40,19 @@ void run_bench_dem(const BenchDemOptions& o) {
   const auto t_setup = std::chrono::steady_clock::now();
   auto dem_owner = std::make_unique<DemSystem>(w.config, std::move(w.particles));
   DemSystem& dem = *dem_owner;
-  // The same stages as DemSystem::step(), each timed (a clock read costs ~20 ns per stage, a
-  // step of 1e6 particles milliseconds), so that a user sees where a workload spends its time.
+  // The two stages of DemSystem::step(), each timed (a clock read costs ~20 ns, a step of 1e6
+  // particles milliseconds), so that a user sees where a workload spends its time.
   using Clock = std::chrono::steady_clock;
-  double stage_seconds[3] = {0.0, 0.0, 0.0};  // neighbours (re-sort + list), contacts, integrate
+  double stage_seconds[2] = {0.0, 0.0};  // neighbours (re-sort + list), contacts + motion
   const auto t0 = Clock::now();
   for (std::uint64_t s = 0; s < o.steps; ++s) {
     const auto a = Clock::now();
     dem.prepare_neighbours();
     const auto b = Clock::now();
-    dem.compute_forces();
+    dem.advance();
     const auto c = Clock::now();
-    dem.integrate();
-    const auto d = Clock::now();
     stage_seconds[0] += std::chrono::duration<double>(b - a).count();
     stage_seconds[1] += std::chrono::duration<double>(c - b).count();
-    stage_seconds[2] += std::chrono::duration<double>(d - c).count();
   }
   const auto t1 = Clock::now();
   const double seconds = std::chrono::duration<double>(t1 - t0).count();
@@ -71,9 +68,8 @@ void run_bench_dem(const BenchDemOptions& o) {
   field("threads", fmt::format("{}", threads));
   field("seconds", fmt::format("{:.6g}", seconds));
   field("setup_seconds", fmt::format("{:.6g}", setup_seconds));
-  field("stage_seconds", fmt::format("{{\"neighbours\": {:.4g}, \"contacts\": {:.4g}, "
-                                     "\"integrate\": {:.4g}}}",
-                                     stage_seconds[0], stage_seconds[1], stage_seconds[2]));
+  field("stage_seconds", fmt::format("{{\"neighbours\": {:.4g}, \"contacts_and_motion\": {:.4g}}}",
+                                     stage_seconds[0], stage_seconds[1]));
   field("particle_steps_per_second", fmt::format("{:.6g}", double(n) * double(o.steps) / seconds));
   field("peak_rss_bytes", fmt::format("{}", rss));
   field("bytes_per_particle", fmt::format("{:.1f}", double(rss) / double(n)));

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "kernels/simd/lanes.hpp"
+#include "src/dem/integrate_pass.hpp"
 #include "src/util/parallel.hpp"
 
 namespace pollen {
@@ -524,11 +525,11 @@ std::size_t range_count(std::size_t n, std::uint32_t max_span) {
 
 }  // namespace
 
-void contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
-                  const LinearSpringDashpot::Coefficients& law, double dt, double uniform_inv_mass,
-                  ContactScratch& scratch) {
+double contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
+                    const LinearSpringDashpot::Coefficients& law, double dt,
+                    double uniform_inv_mass, ContactScratch& scratch, const FusedMotion* motion) {
   const auto n = static_cast<std::uint32_t>(p.size());
-  if (n == 0) return;
+  if (n == 0) return 0.0;
   // Equal masses: the walls' sqrt(m), the same bits as per particle.
   const double uniform_sqrt_m = uniform_inv_mass > 0.0 ? std::sqrt(1.0 / uniform_inv_mass) : 0.0;
   // Ranges of about equal work (particles + list slots); any cut gives the same results.
@@ -584,6 +585,7 @@ void contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
   });
 
   if (scratch.own.size() < ranges) scratch.own.resize(ranges);
+  std::vector<double> range_speed2(ranges, 0.0);
   parallel_for(tbb::blocked_range<std::uint32_t>(0, ranges, 1), [&](const auto& rr) {
     std::vector<CrossCursor> cursors, torque_cursors;
     for (std::uint32_t r = rr.begin(); r != rr.end(); ++r) {
@@ -649,6 +651,12 @@ void contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
       }
       const auto [k_begin, k_end] = sub(nl.active);
       const std::uint32_t* act = nl.active.data();
+      std::uint32_t moved = a;  // motion: [a, moved) has moved
+      double speed2 = 0.0;
+      const auto move_below = [&](std::uint32_t to) {
+        speed2 = std::max(speed2, integrate_span(p, motion->body_accel, motion->dt, moved, to));
+        moved = to;
+      };
       // All slots or the touching ones, chosen by the last step's share of touching slots in
       // this range (either gives the same bits).
       // The share is measured by the touching search, so every kRecount-th step uses it.
@@ -673,10 +681,17 @@ void contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
                     torque_cursors.size(), walls, law, dt);
         sum_forces(p, nl, b, act, first, last, cursors.data(), cursors.size(), walls, law, dt,
                    uniform_sqrt_m);
+        // Every particle up to the block's last owner is complete (only lower owners add).
+        if (motion) move_below(act[last - 1] + 1);
         first = last;
+      }
+      if (motion) {
+        move_below(e);
+        range_speed2[r] = speed2;
       }
     }
   });
+  return motion ? std::sqrt(*std::max_element(range_speed2.begin(), range_speed2.end())) : 0.0;
 }
 
 void contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,

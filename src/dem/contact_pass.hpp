@@ -53,9 +53,21 @@ struct ContactScratch {
 /// law); each particle's force is summed in ascending partner order, then its walls, whatever
 /// the thread count. `uniform_inv_mass` > 0 says that every particle has that inverse mass
 /// [1/kg] (a faster path with identical results).
-void contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
-                  const LinearSpringDashpot::Coefficients& law, double dt, double uniform_inv_mass,
-                  ContactScratch& scratch);
+///
+/// With `motion`, the sweep also moves every particle (integrate_pass.hpp) as soon as its
+/// force is complete, while its data are still in cache: a particle's force is complete once
+/// the sweep has passed it, since only lower owners add to it. Nothing reads a particle's
+/// state after that in the pass (its pairs with lower owners were evaluated before, its pairs
+/// across ranges before the sweep). Returns the largest speed after the kick (+infinity if one
+/// is not finite), the same bits as contact_pass then integrate_pass; 0 without `motion`.
+struct FusedMotion {
+  Vec3<double> body_accel;  // gravity minus the frame acceleration [m/s^2]
+  double dt;                // [s]
+};
+double contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
+                    const LinearSpringDashpot::Coefficients& law, double dt,
+                    double uniform_inv_mass, ContactScratch& scratch,
+                    const FusedMotion* motion = nullptr);
 void contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
                   const LinearSpringDashpot::Coefficients& law, double dt,
                   double uniform_inv_mass = 0.0);

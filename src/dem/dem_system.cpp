@@ -42,7 +42,16 @@ void DemSystem::compute_forces() {
 }
 
 void DemSystem::integrate() {
-  const double v_max = integrate_pass(m_p, body_acceleration(), m_config.dt);
+  finish_step(integrate_pass(m_p, body_acceleration(), m_config.dt));
+}
+
+void DemSystem::advance() {
+  const FusedMotion motion{body_acceleration(), m_config.dt};
+  finish_step(contact_pass(m_p, m_list, m_config.box, m_law, m_config.dt, m_uniform_inv_mass,
+                           m_contact_scratch, &motion));
+}
+
+void DemSystem::finish_step(double v_max) {
   if (!std::isfinite(v_max)) throw_non_finite();
   m_moved_bound += v_max * m_config.dt;
   ++m_steps;

@@ -33,10 +33,12 @@ class DemSystem {
 
   void step() {
     prepare_neighbours();
-    compute_forces();
-    integrate();
+    advance();
   }
   void prepare_neighbours();
+  /// compute_forces() then integrate() in one sweep over the particles, each moved as soon as
+  /// its force is complete (the same bits as the two stages, fewer trips to memory).
+  void advance();
   /// Whether the next prepare_neighbours() re-sorts (so a removal then costs nothing extra).
   bool rebuild_due() const { return m_force_rebuild || m_moved_bound > 0.5 * m_config.skin; }
   void compute_forces();
@@ -87,6 +89,7 @@ class DemSystem {
 
  private:
   [[noreturn]] void throw_non_finite() const;
+  void finish_step(double v_max);
 
   DemConfig m_config;
   LinearSpringDashpot::Coefficients m_law;

@@ -14,61 +14,70 @@ namespace pollen {
 
 namespace {
 
+// The kick and drift of particles [begin, end); returns the largest squared speed (+inf for
+// a non-finite one).
 template <bool kFluid>
-double integrate(ParticleStore& p, const Vec3<double>& g, double dt) {
+double integrate_span(ParticleStore& p, const Vec3<double>& g, double dt, std::size_t begin,
+                      std::size_t end) {
+  double acc = 0.0;
+  simd::for_each_lane(begin, end, [&](auto lane) {
+    using T = decltype(lane.load(p.x.data()));
+    const T inv_m = lane.load(p.inv_mass.data());
+    T fx = lane.load(p.fx.data()), fy = lane.load(p.fy.data()), fz = lane.load(p.fz.data());
+    if constexpr (kFluid) {  // contact + fluid force
+      fx = fx + lane.load(p.ffx.data());
+      fy = fy + lane.load(p.ffy.data());
+      fz = fz + lane.load(p.ffz.data());
+    }
+    const T vx = kick(lane.load(p.vx.data()), fx, inv_m, T(g.x), dt);
+    const T vy = kick(lane.load(p.vy.data()), fy, inv_m, T(g.y), dt);
+    const T vz = kick(lane.load(p.vz.data()), fz, inv_m, T(g.z), dt);
+    lane.store(p.vx.data(), vx);
+    lane.store(p.vy.data(), vy);
+    lane.store(p.vz.data(), vz);
+    lane.store(p.x.data(), drift(lane.load(p.x.data()), vx, dt));
+    lane.store(p.y.data(), drift(lane.load(p.y.data()), vy, dt));
+    lane.store(p.z.data(), drift(lane.load(p.z.data()), vz, dt));
+    // Without torque the rotation keeps its bits (w + dt * 0 = w: w is never -0, it
+    // starts at +0 and a sum that cancels rounds to +0), so a vector of particles with no
+    // torque (most of a suspension) skips reading and writing w: 200 -> 152 B/particle.
+    const T zero(0.0);
+    const T tx = lane.load(p.tx.data()), ty = lane.load(p.ty.data()), tz = lane.load(p.tz.data());
+    if (simd::any((tx != zero) | (ty != zero) | (tz != zero))) {
+      const T inv_i = inverse_inertia(inv_m, lane.load(p.radius.data()));
+      lane.store(p.wx.data(), kick(lane.load(p.wx.data()), tx, inv_i, zero, dt));
+      lane.store(p.wy.data(), kick(lane.load(p.wy.data()), ty, inv_i, zero, dt));
+      lane.store(p.wz.data(), kick(lane.load(p.wz.data()), tz, inv_i, zero, dt));
+    }
+    const T speed2 = vx * vx + vy * vy + vz * vz;
+    // A non-finite speed must not vanish in the max (NaN compares false): count it as
+    // infinite, which the caller reports.
+    const T finite_or_inf = simd::select(speed2 <= T(std::numeric_limits<double>::max()), speed2,
+                                         T(std::numeric_limits<double>::infinity()));
+    acc = std::max(acc, simd::lane_max(finite_or_inf));
+  });
+  return acc;
+}
+
+}  // namespace
+
+double integrate_span(ParticleStore& p, const Vec3<double>& g, double dt, std::size_t begin,
+                      std::size_t end) {
+  return p.has_fluid_force ? integrate_span<true>(p, g, dt, begin, end)
+                           : integrate_span<false>(p, g, dt, begin, end);
+}
+
+double integrate_pass(ParticleStore& p, const Vec3<double>& g, double dt) {
   constexpr std::size_t W = simd::kWidth;
   const std::size_t n = p.size();
   const std::size_t blocks = (n + W - 1) / W;  // split on batch boundaries only
   const double max_speed2 = parallel_reduce(
       tbb::blocked_range<std::size_t>(0, blocks, 512), 0.0,
       [&](const auto& r, double acc) {
-        simd::for_each_lane(r.begin() * W, std::min(r.end() * W, n), [&](auto lane) {
-          using T = decltype(lane.load(p.x.data()));
-          const T inv_m = lane.load(p.inv_mass.data());
-          T fx = lane.load(p.fx.data()), fy = lane.load(p.fy.data()), fz = lane.load(p.fz.data());
-          if constexpr (kFluid) {  // contact + fluid force
-            fx = fx + lane.load(p.ffx.data());
-            fy = fy + lane.load(p.ffy.data());
-            fz = fz + lane.load(p.ffz.data());
-          }
-          const T vx = kick(lane.load(p.vx.data()), fx, inv_m, T(g.x), dt);
-          const T vy = kick(lane.load(p.vy.data()), fy, inv_m, T(g.y), dt);
-          const T vz = kick(lane.load(p.vz.data()), fz, inv_m, T(g.z), dt);
-          lane.store(p.vx.data(), vx);
-          lane.store(p.vy.data(), vy);
-          lane.store(p.vz.data(), vz);
-          lane.store(p.x.data(), drift(lane.load(p.x.data()), vx, dt));
-          lane.store(p.y.data(), drift(lane.load(p.y.data()), vy, dt));
-          lane.store(p.z.data(), drift(lane.load(p.z.data()), vz, dt));
-          // Without torque the rotation keeps its bits (w + dt * 0 = w: w is never -0, it
-          // starts at +0 and a sum that cancels rounds to +0), so a vector of particles with no
-          // torque (most of a suspension) skips reading and writing w: 200 -> 152 B/particle.
-          const T zero(0.0);
-          const T tx = lane.load(p.tx.data()), ty = lane.load(p.ty.data()),
-                  tz = lane.load(p.tz.data());
-          if (simd::any((tx != zero) | (ty != zero) | (tz != zero))) {
-            const T inv_i = inverse_inertia(inv_m, lane.load(p.radius.data()));
-            lane.store(p.wx.data(), kick(lane.load(p.wx.data()), tx, inv_i, zero, dt));
-            lane.store(p.wy.data(), kick(lane.load(p.wy.data()), ty, inv_i, zero, dt));
-            lane.store(p.wz.data(), kick(lane.load(p.wz.data()), tz, inv_i, zero, dt));
-          }
-          const T speed2 = vx * vx + vy * vy + vz * vz;
-          // A non-finite speed must not vanish in the max (NaN compares false): count it as
-          // infinite, which the caller reports.
-          const T finite_or_inf = simd::select(speed2 <= T(std::numeric_limits<double>::max()),
-                                               speed2, T(std::numeric_limits<double>::infinity()));
-          acc = std::max(acc, simd::lane_max(finite_or_inf));
-        });
-        return acc;
+        return std::max(acc, integrate_span(p, g, dt, r.begin() * W, std::min(r.end() * W, n)));
       },
       [](double a, double b) { return std::max(a, b); });
   return std::sqrt(max_speed2);
-}
-
-}  // namespace
-
-double integrate_pass(ParticleStore& p, const Vec3<double>& g, double dt) {
-  return p.has_fluid_force ? integrate<true>(p, g, dt) : integrate<false>(p, g, dt);
 }
 
 }  // namespace pollen

@@ -1,4 +1,6 @@
 #pragma once
+#include <cstddef>
+
 #include "kernels/vec3.hpp"
 #include "src/particles/particle_store.hpp"
 
@@ -9,5 +11,11 @@ namespace pollen {
 /// frame acceleration). Returns the largest speed after the kick [m/s], which bounds how far
 /// any particle moved this step; +infinity if some velocity is not finite.
 double integrate_pass(ParticleStore& p, const Vec3<double>& body_accel, double dt);
+
+/// The same update for particles [begin, end) alone; returns the largest squared speed after
+/// the kick (+infinity if one is not finite). Each particle's result does not depend on the
+/// span it is updated in.
+double integrate_span(ParticleStore& p, const Vec3<double>& body_accel, double dt,
+                      std::size_t begin, std::size_t end);
 
 }  // namespace pollen

@@ -91,6 +91,34 @@ TEST(ThreadDeterminism, ContactRangesDoNotChangeTheResult) {
   expect_identical(gas, run(WorkloadKind::kSuspension, 20000, 400, 7));
 }
 
+// DemSystem::step() moves each particle within the contact sweep once its force is complete;
+// compute_forces() then integrate() do the same in two passes. Same bits, with many ranges
+// (pairs across them), walls, a frame acceleration and re-sorts, and on the suspension.
+TEST(ThreadDeterminism, FusedStepEqualsForcesThenMotion) {
+  auto run = [](WorkloadKind kind, std::size_t n, int steps, bool fused) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+    Workload w = make_workload(kind, n);
+    w.config.frame_acceleration = {-2.0, 0.0, 0.0};
+    DemSystem dem(w.config, std::move(w.particles));
+    dem.set_contact_ranges(5);
+    for (int s = 0; s < steps / kStepDivisor; ++s) {
+      if (fused) {
+        dem.step();
+      } else {
+        dem.prepare_neighbours();
+        dem.compute_forces();
+        dem.integrate();
+      }
+    }
+    EXPECT_EQ(dem.steps(), std::uint64_t(steps / kStepDivisor));
+    return dem.particles();
+  };
+  expect_identical(run(WorkloadKind::kBed, 20000, 100, true),
+                   run(WorkloadKind::kBed, 20000, 100, false));
+  expect_identical(run(WorkloadKind::kSuspension, 20000, 400, true),
+                   run(WorkloadKind::kSuspension, 20000, 400, false));
+}
+
 // The contact law sees either only the touching slots (a distance test first) or every slot
 // (a pair apart then gets zero force and loses its history); the pass picks one per range by
 // the share of touching slots. Both must give the same bits, here on a layer whose contacts
