@@ -41,8 +41,10 @@ constexpr std::size_t kParticlesPerChunk = 1 << 15;
 
 // Appends to `partners` the neighbours j > i of particle i found in the given rows, then its
 // walls.
+// Walls are looked for only in the grid's outermost cells: a cell is at least 2 r_max + skin
+// wide, so a particle of any inner cell is farther than r + skin from every wall.
 void find_partners(const ParticleStore& p, std::uint32_t i, const CellList::RowCursor::Range* rows,
-                   unsigned row_count, const BoxWalls& walls, double skin,
+                   unsigned row_count, bool near_walls, const BoxWalls& walls, double skin,
                    std::vector<std::uint32_t>& partners, std::uint32_t n) {
   const double xi = p.x[i], yi = p.y[i], zi = p.z[i];
   const double r_i = p.radius[i], reach_i = r_i + skin;
@@ -54,6 +56,7 @@ void find_partners(const ParticleStore& p, std::uint32_t i, const CellList::RowC
       if (dx * dx + dy * dy + dz * dz < reach * reach && j > i) partners.push_back(j);
     }
   }
+  if (!near_walls) return;
   const double pos[3] = {xi, yi, zi};
   for (unsigned w = 0; w < BoxWalls::kCount; ++w) {
     // Over an outlet the wall is missing; near its rim it is kept (the particle may move onto
@@ -87,9 +90,10 @@ void build_neighbour_list(const ParticleStore& p, const CellList& cells, const B
       CellList::RowCursor cursor(cells, ch * kCellsPerChunk);
       for (std::size_t c = ch * kCellsPerChunk; c < c_end; ++c) {
         const unsigned row_count = cursor.rows(c, rows, /*upper_only=*/true);
+        const bool near_walls = cursor.last_on_grid_face();
         for (std::uint32_t i = cells.cell_begin(c); i < cells.cell_end(c); ++i) {
           const std::size_t before = partners.size();
-          find_partners(p, i, rows.data(), row_count, walls, skin, partners, n);
+          find_partners(p, i, rows.data(), row_count, near_walls, walls, skin, partners, n);
           out.offsets[i] = static_cast<std::uint32_t>(partners.size() - before);  // the count
         }
       }

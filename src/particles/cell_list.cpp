@@ -130,6 +130,7 @@ unsigned CellList::RowCursor::rows(std::size_t c, std::array<Range, 9>& out, boo
   const auto iz = static_cast<std::int64_t>(iz_u);
   const std::uint64_t row_cells = (ix > 0 ? 2 : 1) + (ix + 1 < g.dims[0] ? 1 : 0);
   const auto ny = static_cast<std::int64_t>(g.dims[1]), nz = static_cast<std::int64_t>(g.dims[2]);
+  m_on_face = ix == 0 || ix + 1 >= g.dims[0] || iy == 0 || iy + 1 >= ny || iz == 0 || iz + 1 >= nz;
   unsigned count = 0;
   // Rows 0-3 (dz = -1, or dz = 0 and dy = -1) hold only smaller keys.
   for (unsigned r = upper_only ? 4 : 0; r < 9; ++r) {

@@ -80,10 +80,14 @@ class CellList {
     /// the rows that can hold particles after those of cell c (the cell's own row and the rows
     /// of larger keys: 5 of 9), which is all a half neighbour list needs.
     unsigned rows(std::size_t c, std::array<Range, 9>& out, bool upper_only = false);
+    /// Whether the cell of the last rows() call lies in the outermost layer of the grid (the
+    /// only cells whose particles can be within a cell size of the box walls).
+    bool last_on_grid_face() const { return m_on_face; }
 
    private:
     const CellList& m_cells;
     std::array<std::size_t, 9> m_lo{};  // per row: first occupied cell with key >= row start
+    bool m_on_face = true;
   };
 
  private:
