@@ -136,9 +136,10 @@ unsigned CellList::RowCursor::rows(std::size_t c, std::array<Range, 9>& out, boo
   for (unsigned r = upper_only ? 4 : 0; r < 9; ++r) {
     const std::int64_t s = row_start(g, k, ix, r);
     const std::uint64_t start = s > 0 ? static_cast<std::uint64_t>(s) : 0;
-    // Between neighbouring cells a cursor mostly moves by 0 or 1: two branch-free steps, then a
+    // Between neighbouring cells a cursor mostly moves by 0 to 2: three branch-free steps, then a
     // loop for the rare long moves (a new row). The sentinels stop every scan.
     std::size_t lo = m_lo[r];
+    lo += keys[lo] < start;
     lo += keys[lo] < start;
     lo += keys[lo] < start;
     while (keys[lo] < start) ++lo;
