@@ -56,14 +56,13 @@ struct Own {  // particle i's state
   double r, sqrt_m;  // sqrt(m) = sqrt(1 / inv_m)
 };
 
-// The contact of pairs k .. k + width(T) of the batch, in two passes over the batch so that each
-// loop body is a short dependency chain (the square root and division of the normal do not
-// hold up the rest of the law): first the normal and the overlap, stored, then the law.
-// kUniformMass: every particle has the inverse mass `uniform_inv_mass`, so sqrt(m_eff) of a pair
-// is one constant (the same bits the general path computes) and two gathers, a sqrt and a
-// division per pair are saved. Lanes are independent and the vector body rounds exactly as the
-// scalar tail (only + - * / sqrt and selects), so which lane or tail a pair lands in does not
-// change its result.
+// The contact of pairs k .. k + width(T) of the batch is computed in two passes over the batch,
+// so that each loop body is a short dependency chain (the square root and division of the
+// normal do not hold up the rest of the law): pair_normals stores the normal and the overlap,
+// pair_contacts applies the law. Lanes are independent and the vector body rounds exactly as
+// the scalar tail (only + - * / sqrt and selects), so which lane or tail a pair lands in does
+// not change its result.
+
 // kUniformRadius: every particle has the radius p.radius[0] (two gathers fewer per pass).
 template <class T, bool kUniformRadius>
 [[gnu::always_inline]] inline T radius_of(const ParticleStore& p, const std::uint32_t* idx) {
@@ -96,6 +95,9 @@ template <class T, bool kUniformRadius>
   lane.store(b.overlap.data(), r_i + r_j - dist);
 }
 
+// kUniformMass: every particle has the inverse mass `uniform_inv_mass`, so sqrt(m_eff) of a pair
+// is one constant (the same bits the general path computes) and two gathers, a sqrt and a
+// division per pair are saved. !kPartnerTorque: equal radii as well.
 template <class T, bool kUniformMass, bool kPartnerTorque>
 [[gnu::always_inline]] inline void pair_contacts(const ParticleStore& p, NeighbourList& nl,
                                                  ContactPairs& b, std::size_t k,
@@ -262,8 +264,8 @@ constexpr std::uint32_t kFarAhead = 64;   // particles
 constexpr std::size_t kOwnersAhead = 16;  // entries of the active list
 constexpr unsigned kRecount = 63;         // steps between two counts of the touching share
 
-// Phase 1: collects the touching pairs of particles [first, ...) with partners below j_hi into
-// b until about kBatchTarget are found. Returns the end of the block.
+// Phase 1: collects the touching pairs (kAllSlots: all slots) of particles [first, ...) with
+// partners below j_hi into b until about kBatchTarget are found. Returns the end of the block.
 template <bool kAllSlots>
 [[gnu::noinline]] std::size_t find_touching(const ParticleStore& p, NeighbourList& nl,
                                             ContactPairs& b, const std::uint32_t* active,
@@ -657,9 +659,8 @@ double contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
         speed2 = std::max(speed2, integrate_span(p, motion->body_accel, motion->dt, moved, to));
         moved = to;
       };
-      // All slots or the touching ones, chosen by the last step's share of touching slots in
-      // this range (either gives the same bits).
-      // The share is measured by the touching search, so every kRecount-th step uses it.
+      // All slots or only the touching ones (the same bits either way), by this range's share
+      // of touching slots; the touching search counts it, so it runs every kRecount + 1 steps.
       if (b.all_slots_steps == 0) {
         b.all_slots_steps =
             (4 * b.touching_seen > 3 * b.slots_seen && b.slots_seen > 0) ? kRecount : 0;

@@ -21,7 +21,7 @@ constexpr int kStepDivisor = 20;
 constexpr int kStepDivisor = 1;
 #endif
 
-ParticleStore run_layer(int threads) {
+ParticleStore run_layer(int threads, ContactScratch::Slots slots = ContactScratch::Slots::kChosen) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   const double d = kPaperDiameter;
   DemConfig c = paper_particle_config();
@@ -36,6 +36,7 @@ ParticleStore run_layer(int threads) {
   ParticleStore p;
   generate_layer(layer, p);
   DemSystem dem(c, std::move(p));
+  dem.set_contact_slots(slots);
   for (int s = 0; s < 3000 / kStepDivisor; ++s) dem.step();
   EXPECT_GT(dem.rebuilds(), kStepDivisor == 1 ? 2u : 0u);
   return dem.particles();
@@ -122,29 +123,11 @@ TEST(ThreadDeterminism, FusedStepEqualsForcesThenMotion) {
 // The contact law sees either only the touching slots (a distance test first) or every slot
 // (a pair apart then gets zero force and loses its history); the pass picks one per range by
 // the share of touching slots. Both must give the same bits, here on a layer whose contacts
-// form and end, with walls and re-sorts, and on the bed.
+// form and end, with walls, a frame acceleration and re-sorts, and on the bed.
 TEST(ThreadDeterminism, AllSlotsOrTouchingOnlyGiveTheSameBits) {
-  auto layer = [](ContactScratch::Slots slots) {
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
-    const double d = kPaperDiameter;
-    DemConfig c = paper_particle_config();
-    c.box.hi = {30 * d, 15 * d, 30 * d};
-    LayerSpec layer{.lo = {0, 0, 0},
-                    .hi = {30 * d, 15 * d, 20 * d},
-                    .solid_fraction = 0.3,
-                    .diameter = d,
-                    .density = kPaperDensity,
-                    .seed = 5};
-    ParticleStore p;
-    generate_layer(layer, p);
-    DemSystem dem(c, std::move(p));
-    dem.set_contact_slots(slots);
-    for (int s = 0; s < 2000 / kStepDivisor; ++s) dem.step();
-    return dem.particles();
-  };
-  const ParticleStore touching = layer(ContactScratch::Slots::kTouching);
-  expect_identical(touching, layer(ContactScratch::Slots::kAll));
-  expect_identical(touching, layer(ContactScratch::Slots::kChosen));
+  const ParticleStore touching = run_layer(2, ContactScratch::Slots::kTouching);
+  expect_identical(touching, run_layer(2, ContactScratch::Slots::kAll));
+  expect_identical(touching, run_layer(2, ContactScratch::Slots::kChosen));
   auto bed = [](ContactScratch::Slots slots) {
     Workload w = make_workload(WorkloadKind::kBed, 20000);
     DemSystem dem(w.config, std::move(w.particles));
