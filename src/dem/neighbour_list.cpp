@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <limits>
+#include <type_traits>
 #include <utility>
 
 #include "src/util/parallel.hpp"
@@ -38,6 +39,41 @@ void NeighbourList::clear_history() {
 namespace {
 constexpr std::size_t kCellsPerChunk = 512;
 constexpr std::size_t kParticlesPerChunk = 1 << 15;
+
+// An exclusive prefix sum of count(i) over [0, n) in parallel: totals per fixed chunk of
+// particles, summed in order, then each chunk again, calling emit(i, sum before i) for every
+// i, also where count(i) is 0 (count(i) is read before emit, which may overwrite what count
+// reads). The same result for any thread count. Returns the total.
+constexpr auto kNoEmit = [](std::size_t, std::uint32_t) {};
+template <class Count, class Emit = decltype(kNoEmit)>
+std::size_t chunked_scan(std::size_t n, std::vector<std::uint32_t>& totals, const Count& count,
+                         const Emit& emit = kNoEmit) {
+  const std::size_t chunks = (n + kParticlesPerChunk - 1) / kParticlesPerChunk;
+  totals.assign(chunks + 1, 0);
+  parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const auto& r) {
+    for (std::size_t ch = r.begin(); ch != r.end(); ++ch) {
+      const std::size_t e = std::min(n, (ch + 1) * kParticlesPerChunk);
+      std::uint32_t sum = 0;
+      for (std::size_t i = ch * kParticlesPerChunk; i < e; ++i) sum += count(i);
+      totals[ch + 1] = sum;
+    }
+  });
+  for (std::size_t ch = 0; ch < chunks; ++ch) totals[ch + 1] += totals[ch];
+  if constexpr (!std::is_same_v<Emit, decltype(kNoEmit)>) {
+    parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const auto& r) {
+      for (std::size_t ch = r.begin(); ch != r.end(); ++ch) {
+        const std::size_t e = std::min(n, (ch + 1) * kParticlesPerChunk);
+        std::uint32_t at = totals[ch];
+        for (std::size_t i = ch * kParticlesPerChunk; i < e; ++i) {
+          const std::uint32_t c = count(i);
+          emit(i, at);
+          at += c;
+        }
+      }
+    });
+  }
+  return totals[chunks];
+}
 
 // Appends to `partners` the neighbours j > i of particle i found in the given rows, then its
 // walls.
@@ -99,46 +135,21 @@ void build_neighbour_list(const ParticleStore& p, const CellList& cells, const B
       }
     }
   });
-  // Exact sizes (memory per particle is a budget): counted first, per fixed chunk of
-  // particles (the same result for any thread count), then the offsets' prefix sums.
-  const std::size_t p_chunks = (std::size_t{n} + kParticlesPerChunk - 1) / kParticlesPerChunk;
-  auto& chunk_active = scratch.chunk_counts;
-  auto& chunk_slots = scratch.chunk_slots;
-  chunk_active.assign(p_chunks + 1, 0);
-  chunk_slots.assign(p_chunks + 1, 0);
-  parallel_for(tbb::blocked_range<std::size_t>(0, p_chunks, 1), [&](const auto& r) {
-    for (std::size_t ch = r.begin(); ch != r.end(); ++ch) {
-      const std::size_t e = std::min<std::size_t>(n, (ch + 1) * kParticlesPerChunk);
-      std::uint32_t a = 0, slots = 0;
-      for (std::size_t i = ch * kParticlesPerChunk; i < e; ++i) {
-        a += out.offsets[i] > 0;
-        slots += out.offsets[i];
-      }
-      chunk_active[ch + 1] = a;
-      chunk_slots[ch + 1] = slots;
-    }
-  });
-  for (std::size_t ch = 0; ch < p_chunks; ++ch) {
-    chunk_active[ch + 1] += chunk_active[ch];
-    chunk_slots[ch + 1] += chunk_slots[ch];
-  }
-  const std::size_t n_active = chunk_active[p_chunks];
+  // Exact sizes (memory per particle is a budget): counted first. The active list, then the
+  // offsets (each count becomes its start, in place).
+  const std::size_t n_active =
+      chunked_scan(n, scratch.chunk_totals, [&](std::size_t i) { return out.offsets[i] > 0; });
   out.active.clear();
   if (out.active.capacity() > 2 * n_active) out.active.shrink_to_fit();
   out.active.resize(n_active);
-  parallel_for(tbb::blocked_range<std::size_t>(0, p_chunks, 1), [&](const auto& r) {
-    for (std::size_t ch = r.begin(); ch != r.end(); ++ch) {
-      const std::size_t e = std::min<std::size_t>(n, (ch + 1) * kParticlesPerChunk);
-      std::uint32_t a = chunk_active[ch], offset = chunk_slots[ch];
-      for (std::size_t i = ch * kParticlesPerChunk; i < e; ++i) {
-        const std::uint32_t count = out.offsets[i];
-        if (count > 0) out.active[a++] = static_cast<std::uint32_t>(i);
-        out.offsets[i] = offset;  // the count becomes the start, in place
-        offset += count;
-      }
-    }
-  });
-  out.offsets[n] = static_cast<std::uint32_t>(chunk_slots[p_chunks]);
+  chunked_scan(
+      n, scratch.chunk_totals, [&](std::size_t i) { return out.offsets[i] > 0; },
+      [&](std::size_t i, std::uint32_t at) {
+        if (out.offsets[i] > 0) out.active[at] = static_cast<std::uint32_t>(i);
+      });
+  out.offsets[n] = static_cast<std::uint32_t>(chunked_scan(
+      n, scratch.chunk_totals, [&](std::size_t i) { return out.offsets[i]; },
+      [&](std::size_t i, std::uint32_t at) { out.offsets[i] = at; }));
   const std::size_t slots = out.offsets[n];
   out.partner.resize(slots);
   out.xi_x.resize(slots);
@@ -164,28 +175,16 @@ void build_neighbour_list(const ParticleStore& p, const CellList& cells, const B
         std::atomic_ref<std::uint8_t>(out.has_lower[out.partner[s]])
             .store(1, std::memory_order_relaxed);
   });
-  chunk_active.assign(p_chunks + 1, 0);
-  parallel_for(tbb::blocked_range<std::size_t>(0, p_chunks, 1), [&](const auto& r) {
-    for (std::size_t ch = r.begin(); ch != r.end(); ++ch) {
-      const std::size_t e = std::min<std::size_t>(n, (ch + 1) * kParticlesPerChunk);
-      std::uint32_t a = 0;
-      for (std::size_t i = ch * kParticlesPerChunk; i < e; ++i) a += out.has_lower[i];
-      chunk_active[ch + 1] = a;
-    }
-  });
-  for (std::size_t ch = 0; ch < p_chunks; ++ch) chunk_active[ch + 1] += chunk_active[ch];
-  const std::size_t n_receivers = chunk_active[p_chunks];
+  const std::size_t n_receivers =
+      chunked_scan(n, scratch.chunk_totals, [&](std::size_t i) { return out.has_lower[i]; });
   out.receivers.clear();
   if (out.receivers.capacity() > 2 * n_receivers) out.receivers.shrink_to_fit();
   out.receivers.resize(n_receivers);
-  parallel_for(tbb::blocked_range<std::size_t>(0, p_chunks, 1), [&](const auto& r) {
-    for (std::size_t ch = r.begin(); ch != r.end(); ++ch) {
-      const std::size_t e = std::min<std::size_t>(n, (ch + 1) * kParticlesPerChunk);
-      std::uint32_t a = chunk_active[ch];
-      for (std::size_t i = ch * kParticlesPerChunk; i < e; ++i)
-        if (out.has_lower[i]) out.receivers[a++] = static_cast<std::uint32_t>(i);
-    }
-  });
+  chunked_scan(
+      n, scratch.chunk_totals, [&](std::size_t i) { return out.has_lower[i]; },
+      [&](std::size_t i, std::uint32_t at) {
+        if (out.has_lower[i]) out.receivers[at] = static_cast<std::uint32_t>(i);
+      });
 
   out.max_span = parallel_reduce(
       tbb::blocked_range<std::uint32_t>(0, n, 4096), std::uint32_t{0},

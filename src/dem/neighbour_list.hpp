@@ -48,7 +48,7 @@ struct NeighbourBuildScratch {
   // vector's end pointer per partner), which must not share a cache line.
   struct alignas(64) Partners : std::vector<std::uint32_t> {};
   std::vector<Partners> chunk_partners;
-  std::vector<std::uint32_t> chunk_counts, chunk_slots;  // per chunk of particles, then summed
+  std::vector<std::uint32_t> chunk_totals;  // per chunk of particles, then summed
 };
 
 /// Builds `out` for the cell-sorted particles `p` (binned in `cells`), carrying the tangential
