@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <set>
 #include <utility>
+#include <vector>
 
 #include "src/dem/dem_system.hpp"
 #include "src/util/random.hpp"
@@ -36,6 +37,19 @@ PartnerSet from_list(const DemSystem& dem) {
       if (s > nl.offsets[i]) EXPECT_LT(nl.partner[s - 1], j) << "partners must ascend";
     }
   }
+  // The contact pass walks these index lists: exactly the particles with a list of their own,
+  // and exactly those that are some lower particle's partner, ascending.
+  std::vector<std::uint32_t> active, receivers;
+  std::vector<std::uint8_t> is_partner(n, 0);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (nl.offsets[i + 1] > nl.offsets[i]) active.push_back(i);
+    for (std::uint32_t s = nl.offsets[i]; s < nl.offsets[i + 1]; ++s)
+      if (nl.partner[s] < n) is_partner[nl.partner[s]] = 1;
+  }
+  for (std::uint32_t i = 0; i < n; ++i)
+    if (is_partner[i]) receivers.push_back(i);
+  EXPECT_EQ(nl.active, active);
+  EXPECT_EQ(nl.receivers, receivers);
   return out;
 }
 
