@@ -142,36 +142,16 @@ void BM_RawWrite(benchmark::State& st) {
   set_counters(st, double(data.size()));
 }
 
-BENCHMARK(BM_Snapshot)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->Repetitions(5)
-    ->ReportAggregatesOnly(true);
-BENCHMARK(BM_ParticleSnapshot)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->Repetitions(5)
-    ->ReportAggregatesOnly(true);
-BENCHMARK(BM_GasSnapshot)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->Repetitions(5)
-    ->ReportAggregatesOnly(true);
-BENCHMARK(BM_SnapshotFreshFile)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->Repetitions(5)
-    ->ReportAggregatesOnly(true);
-BENCHMARK(BM_SelectParticles)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->Repetitions(5)
-    ->ReportAggregatesOnly(true);
-BENCHMARK(BM_RawWrite)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->Repetitions(5)
-    ->ReportAggregatesOnly(true);
+// Each in milliseconds of wall time, 5 repetitions, aggregates (mean, median, spread) only.
+void Timed(benchmark::internal::Benchmark* b) {
+  b->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(5)->ReportAggregatesOnly(true);
+}
+BENCHMARK(BM_Snapshot)->Apply(Timed);
+BENCHMARK(BM_ParticleSnapshot)->Apply(Timed);
+BENCHMARK(BM_GasSnapshot)->Apply(Timed);
+BENCHMARK(BM_SnapshotFreshFile)->Apply(Timed);
+BENCHMARK(BM_SelectParticles)->Apply(Timed);
+BENCHMARK(BM_RawWrite)->Apply(Timed);
 
 }  // namespace
 }  // namespace pollen::output
