@@ -219,32 +219,30 @@ def plane_title(run, plane, t, sf, count):
             f"({occupied} occupied bins, {n} parcels in the one-cell slab)")
 
 
-def fig_concentration_xz(run, h5, g, t, fig_dir):
-    sf = g["solid_fraction"][()]
-    count = g["count"][()] if "count" in g else None
-    y = float(g["position"][()][0]) if "position" in g else 0.04
-    he, ve = edges_for(h5, sf.shape, (0, 2))
-    fig, ax = plt.subplots(figsize=(10, 4.6))
-    mesh = concentration_axes(ax, sf, he, ve, "x [m]", "z [m]")
-    fig.colorbar(mesh, ax=ax, extend="both", shrink=0.9,
-                 label="solid volume fraction [1] (log; grey: empty)")
-    ax.set_title(plane_title(run, f"XZ plane y = {y:.3f} m", t, sf, count), fontsize=10)
-    fig.tight_layout()
-    return save(fig, fig_dir, f"concentration_xz_{run.name}_{tlabel(t)}.png")
+# The two planes of the output (docs/output.md): the axes each spans, its normal and default
+# position, the figure's size and title font.
+PLANES = {
+    "xz": dict(axes=(0, 2), labels=("x [m]", "z [m]"), normal="y", default=0.04,
+               figsize=(10, 4.6), colorbar=dict(shrink=0.9), fontsize=10),
+    "yz": dict(axes=(1, 2), labels=("y [m]", "z [m]"), normal="x", default=0.128,
+               figsize=(6.4, 5.6), colorbar=dict(), fontsize=9),
+}
 
 
-def fig_concentration_yz(run, h5, g, t, fig_dir):
+def fig_concentration(run, h5, g, t, fig_dir, plane):
+    p = PLANES[plane]
     sf = g["solid_fraction"][()]
     count = g["count"][()] if "count" in g else None
-    x = float(g["position"][()][0]) if "position" in g else 0.128
-    he, ve = edges_for(h5, sf.shape, (1, 2))
-    fig, ax = plt.subplots(figsize=(6.4, 5.6))
-    mesh = concentration_axes(ax, sf, he, ve, "y [m]", "z [m]")
+    at = float(g["position"][()][0]) if "position" in g else p["default"]
+    he, ve = edges_for(h5, sf.shape, p["axes"])
+    fig, ax = plt.subplots(figsize=p["figsize"])
+    mesh = concentration_axes(ax, sf, he, ve, *p["labels"])
     fig.colorbar(mesh, ax=ax, extend="both",
-                 label="solid volume fraction [1] (log; grey: empty)")
-    ax.set_title(plane_title(run, f"YZ plane x = {x:.3f} m", t, sf, count), fontsize=9)
+                 label="solid volume fraction [1] (log; grey: empty)", **p["colorbar"])
+    name = f"{plane.upper()} plane {p['normal']} = {at:.3f} m"
+    ax.set_title(plane_title(run, name, t, sf, count), fontsize=p["fontsize"])
     fig.tight_layout()
-    return save(fig, fig_dir, f"concentration_yz_{run.name}_{tlabel(t)}.png")
+    return save(fig, fig_dir, f"concentration_{plane}_{run.name}_{tlabel(t)}.png")
 
 
 def quiver_panel(ax, X, Z, U, W, mask, cmap, norm, target_len, label_units, empty_text):
@@ -455,11 +453,11 @@ def snapshot_figures(run, fig_dir):
             xz = grp["xz"] if "xz" in grp else None
             yz = grp["yz"] if "yz" in grp else None
             if xz is not None and "solid_fraction" in xz:
-                figures.append((fig_concentration_xz(run, h5, xz, t, fig_dir),
+                figures.append((fig_concentration(run, h5, xz, t, fig_dir, "xz"),
                                 f"t = {t:.3f} s: solid volume fraction on the XZ plane "
                                 "(log scale, grey bins empty); cf. paper Table 2."))
             if yz is not None and "solid_fraction" in yz:
-                figures.append((fig_concentration_yz(run, h5, yz, t, fig_dir),
+                figures.append((fig_concentration(run, h5, yz, t, fig_dir, "yz"),
                                 f"t = {t:.3f} s: solid volume fraction on the YZ plane "
                                 "(log scale, grey bins empty); cf. paper Table 3."))
             if xz is not None:
