@@ -17,30 +17,6 @@
 
 namespace pollen::test {
 
-// A closed box of still air (laminar), 20 mm cells: coarse enough that the particle's own
-// drag barely moves the gas around it (the induced velocity is about F / (3 pi mu h), under
-// 0.5 % of v_t), as an unresolved CFD-DEM code assumes.
-inline std::unique_ptr<gas::GasSolver> still_air(const std::string& extra = "") {
-  CaseFile f = CaseFile::parse(R"(
-[grid]
-cells = [3, 3, 6]
-size = [0.06, 0.06, 0.12]
-[gas]
-density = 1.205
-viscosity = 2.0e-5
-turbulence = "laminar"
-[gas.solver]
-tolerance = 1e-8
-max_outer_iterations = 200
-[body]
-gravity = [0.0, 0.0, -9.81]
-)" + extra,
-                               "still_air");
-  const gas::GasCase c = gas::read_gas_case(f);
-  f.reject_unknown_keys();
-  return std::make_unique<gas::GasSolver>(c.grid, c.settings, c.boundaries);
-}
-
 struct GasRun {
   gas::GasCase config;
   std::unique_ptr<gas::GasSolver> solver;
@@ -56,6 +32,28 @@ inline GasRun make_gas_run(CaseFile file, const std::vector<std::string>& sets =
   run.solver =
       std::make_unique<gas::GasSolver>(run.config.grid, run.config.settings, run.config.boundaries);
   return run;
+}
+
+// A closed box of still air (laminar), 20 mm cells: coarse enough that the particle's own
+// drag barely moves the gas around it (the induced velocity is about F / (3 pi mu h), under
+// 0.5 % of v_t), as an unresolved CFD-DEM code assumes.
+inline std::unique_ptr<gas::GasSolver> still_air(const std::string& extra = "") {
+  return make_gas_run(CaseFile::parse(R"(
+[grid]
+cells = [3, 3, 6]
+size = [0.06, 0.06, 0.12]
+[gas]
+density = 1.205
+viscosity = 2.0e-5
+turbulence = "laminar"
+[gas.solver]
+tolerance = 1e-8
+max_outer_iterations = 200
+[body]
+gravity = [0.0, 0.0, -9.81]
+)" + extra,
+                                      "still_air"))
+      .solver;
 }
 
 /// Solves a steady case to its tolerance.

@@ -73,9 +73,7 @@ centre = [0.0008, 0.0008, 0.004]
 size = [0.0016, 0.0016]
 )",
                                "fluidised_bed");
-  const gas::GasCase c = gas::read_gas_case(f);
-  f.reject_unknown_keys();
-  return std::make_unique<gas::GasSolver>(c.grid, c.settings, c.boundaries);
+  return test::make_gas_run(std::move(f)).solver;
 }
 
 struct BedResult {

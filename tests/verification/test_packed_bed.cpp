@@ -56,9 +56,7 @@ centre = [0.0005, 0.0005, 0.024]
 size = [0.001, 0.001]
 )",
                                "packed_bed");
-  const gas::GasCase gc = gas::read_gas_case(f);
-  f.reject_unknown_keys();
-  auto gas = std::make_unique<gas::GasSolver>(gc.grid, gc.settings, gc.boundaries);
+  auto gas = test::make_gas_run(std::move(f)).solver;
 
   // eps = 0.5: per cell (1 mm^3) 0.5e-9 / V_p particles, on a 12 x 12 x m lattice.
   const double vp = pi / 6.0 * d * d * d;

@@ -46,9 +46,7 @@ centre = [0.003, 0.003, 0.006]
 size = [0.002, 0.002]
 )",
                                "restart_box");
-  const gas::GasCase gc = gas::read_gas_case(f);
-  f.reject_unknown_keys();
-  auto gas = std::make_unique<gas::GasSolver>(gc.grid, gc.settings, gc.boundaries);
+  auto gas = test::make_gas_run(std::move(f)).solver;
   // 10 x 10 x 4 particles touching on a lattice of spacing d, 1.3 mm below the ceiling.
   ParticleStore p;
   const double mass = kRhoP * 3.141592653589793 / 6.0 * kD * kD * kD;
