@@ -382,9 +382,9 @@ struct CrossCursor {
   }
 };
 
-// Phase 3: each particle of [first, last) sums, after the contributions of its lower partners
-// already in p.f, p.t, its own pairs in list order (and gives each partner its share), then
-// its pairs with later ranges, then its walls. Torques first, then forces and walls: one
+// Phase 3: each particle of the block's work list sums, after the contributions of its lower
+// partners already in p.f, p.t, its own pairs in list order (and gives each partner its share),
+// then its pairs with later ranges, then its walls. Torques first, then forces and walls: one
 // component set at a time keeps the loop's pointers in registers.
 //   a*: the particle sums (p.t or p.f); own*: the pair values for the owner; other*: for the
 //   partner (added; for forces the owner's value is subtracted instead).
@@ -394,17 +394,12 @@ template <bool kForce>
     const double* __restrict own_x, const double* __restrict own_y, const double* __restrict own_z,
     const double* __restrict other_x, const double* __restrict other_y,
     const double* __restrict other_z, const std::uint32_t* __restrict bi,
-    const std::uint32_t* __restrict bj, std::size_t count, const std::uint32_t* __restrict active,
-    std::size_t first, std::size_t last, const std::uint32_t* __restrict work,
-    std::size_t work_count, const std::uint32_t* __restrict offsets,
-    const std::uint8_t* __restrict has_lower, CrossCursor* cursors, std::size_t cursor_count,
-    ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
+    const std::uint32_t* __restrict bj, std::size_t count, const std::uint32_t* __restrict work,
+    std::size_t work_count, const std::uint32_t* __restrict offsets, CrossCursor* cursors,
+    std::size_t cursor_count, ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
     const LinearSpringDashpot::Coefficients& law, double dt, double uniform_sqrt_m = 0.0) {
   const auto n = static_cast<std::uint32_t>(p.size());
   std::size_t k = 0;
-  (void)first;
-  (void)last;
-  (void)active;
   for (std::size_t m = 0; m < work_count; ++m) {
     if (kForce && m + kOwnersAhead < work_count) {
       // Walls: the wall contact reads the particle's whole state (sparse in a suspension).
@@ -425,7 +420,6 @@ template <bool kForce>
     // No partner of its own: the sum is complete (contributions of lower partners) or the
     // zero that the list build wrote (lists do not change between builds).
     if (s_end == s_begin) continue;
-    (void)has_lower;
     // Zeroed at the start of the pass, then the lower partners' contributions.
     Vec3<double> a{ax[i], ay[i], az[i]};
     for (; k < count && bi[k] == i; ++k) {
@@ -479,29 +473,26 @@ template <bool kForce>
 }
 
 [[gnu::noinline]] void sum_torques(ParticleStore& p, NeighbourList& nl, const ContactPairs& b,
-                                   bool uniform_radius, const std::uint32_t* active,
-                                   std::size_t first, std::size_t last, CrossCursor* cursors,
+                                   bool uniform_radius, CrossCursor* cursors,
                                    std::size_t cursor_count, const BoxWalls& walls,
                                    const LinearSpringDashpot::Coefficients& law, double dt) {
   const double* ox = uniform_radius ? b.tx.data() : b.ux.data();
   const double* oy = uniform_radius ? b.ty.data() : b.uy.data();
   const double* oz = uniform_radius ? b.tz.data() : b.uz.data();
   sum_part<false>(p.tx.data(), p.ty.data(), p.tz.data(), b.tx.data(), b.ty.data(), b.tz.data(), ox,
-                  oy, oz, b.i.data(), b.j.data(), b.count, active, first, last, b.work.data(),
-                  b.work_count, nl.offsets.data(), nl.has_lower.data(), cursors, cursor_count, p,
-                  nl, walls, law, dt);
+                  oy, oz, b.i.data(), b.j.data(), b.count, b.work.data(), b.work_count,
+                  nl.offsets.data(), cursors, cursor_count, p, nl, walls, law, dt);
 }
 
 [[gnu::noinline]] void sum_forces(ParticleStore& p, NeighbourList& nl, const ContactPairs& b,
-                                  const std::uint32_t* active, std::size_t first, std::size_t last,
                                   CrossCursor* cursors, std::size_t cursor_count,
                                   const BoxWalls& walls,
                                   const LinearSpringDashpot::Coefficients& law, double dt,
                                   double uniform_sqrt_m = 0.0) {
   sum_part<true>(p.fx.data(), p.fy.data(), p.fz.data(), b.fx.data(), b.fy.data(), b.fz.data(),
-                 nullptr, nullptr, nullptr, b.i.data(), b.j.data(), b.count, active, first, last,
-                 b.work.data(), b.work_count, nl.offsets.data(), nl.has_lower.data(), cursors,
-                 cursor_count, p, nl, walls, law, dt, uniform_sqrt_m);
+                 nullptr, nullptr, nullptr, b.i.data(), b.j.data(), b.count, b.work.data(),
+                 b.work_count, nl.offsets.data(), cursors, cursor_count, p, nl, walls, law, dt,
+                 uniform_sqrt_m);
 }
 
 // Cross pairs of a boundary are collected over windows of this many owners, one task each.
@@ -678,10 +669,9 @@ double contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
         // The torque pass reads the cross pairs with copies of the cursors; the force pass,
         // second, advances them.
         torque_cursors.assign(cursors.begin(), cursors.end());
-        sum_torques(p, nl, b, nl.uniform_radius, act, first, last, torque_cursors.data(),
-                    torque_cursors.size(), walls, law, dt);
-        sum_forces(p, nl, b, act, first, last, cursors.data(), cursors.size(), walls, law, dt,
-                   uniform_sqrt_m);
+        sum_torques(p, nl, b, nl.uniform_radius, torque_cursors.data(), torque_cursors.size(),
+                    walls, law, dt);
+        sum_forces(p, nl, b, cursors.data(), cursors.size(), walls, law, dt, uniform_sqrt_m);
         // Every particle up to the block's last owner is complete (only lower owners add).
         if (motion) move_below(act[last - 1] + 1);
         first = last;
