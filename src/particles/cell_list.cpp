@@ -136,13 +136,19 @@ unsigned CellList::RowCursor::rows(std::size_t c, std::array<Range, 9>& out, boo
   for (unsigned r = upper_only ? 4 : 0; r < 9; ++r) {
     const std::int64_t s = row_start(g, k, ix, r);
     const std::uint64_t start = s > 0 ? static_cast<std::uint64_t>(s) : 0;
-    // Between neighbouring cells a cursor mostly moves by 0 to 2: three branch-free steps, then a
-    // loop for the rare long moves (a new row). The sentinels stop every scan.
+    // Between neighbouring cells a cursor mostly moves by 0 to 2. Keys ascend, so the move is
+    // the count of keys below the row's start among the next four: four independent loads
+    // (stepping one key at a time made each load wait for the one before, and cost a third of
+    // a dilute search), then a loop for the rare long moves (a new row). The sentinels, larger
+    // than any key, stop every scan.
     std::size_t lo = m_lo[r];
-    lo += keys[lo] < start;
-    lo += keys[lo] < start;
-    lo += keys[lo] < start;
-    while (keys[lo] < start) ++lo;
+    for (;;) {
+      const std::size_t below = std::size_t(keys[lo] < start) + std::size_t(keys[lo + 1] < start) +
+                                std::size_t(keys[lo + 2] < start) +
+                                std::size_t(keys[lo + 3] < start);
+      lo += below;
+      if (below < 4) break;
+    }
     m_lo[r] = lo;
     const std::int64_t jy = iy + static_cast<int>(r % 3) - 1;
     const std::int64_t jz = iz + static_cast<int>(r / 3) - 1;
