@@ -20,6 +20,8 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <limits>
+#include <utility>
 #include <vector>
 
 #include "kernels/simd/lanes.hpp"
@@ -39,7 +41,8 @@ void ContactPairs::grow(std::size_t pairs, std::size_t ended_slots) {
 }
 
 std::size_t ContactPairs::bytes() const {
-  return i.capacity() * (3 * 4 + 13 * 8) + ended.capacity() * 4;
+  return i.capacity() * (3 * 4 + 13 * 8) +
+         (ended.capacity() + work.capacity() + live.capacity()) * 4;
 }
 
 std::size_t ContactScratch::bytes() const {
@@ -520,9 +523,14 @@ std::size_t range_count(std::size_t n, std::uint32_t max_span) {
 
 double contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
                     const LinearSpringDashpot::Coefficients& law, double dt,
-                    double uniform_inv_mass, ContactScratch& scratch, const FusedMotion* motion) {
+                    double uniform_inv_mass, ContactScratch& scratch, const FusedMotion* motion,
+                    double moved_since_build) {
   const auto n = static_cast<std::uint32_t>(p.size());
   if (n == 0) return 0.0;
+  // Owners with a larger clearance have no contact and no history (NeighbourList::clearance).
+  // The margin covers the rounding of the gaps and of the bound, both below 1e-11 m here.
+  const double clear_above = scratch.skip_clear_owners ? 2.0 * moved_since_build + 1e-9
+                                                       : std::numeric_limits<double>::infinity();
   // Equal masses: the walls' sqrt(m), the same bits as per particle.
   const double uniform_sqrt_m = uniform_inv_mass > 0.0 ? std::sqrt(1.0 / uniform_inv_mass) : 0.0;
   // Ranges of about equal work (particles + list slots); any cut gives the same results.
@@ -590,26 +598,38 @@ double contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
             std::lower_bound(v.begin(), v.end(), a) - v.begin(),
             std::lower_bound(v.begin(), v.end(), e) - v.begin()};
       };
-      // Every particle that may get a contribution starts at zero (the others keep the zero
-      // of the list build).
-      // Every particle that may get a contribution starts at zero (the others keep the zero of
-      // the list build, so zeroing them too is harmless): the whole range where most particles
-      // have partners, else the two lists (branch-free; a particle in both is zeroed twice).
+      // The range's owners that may touch a partner or have history to drop (branch-free).
+      const auto [k_begin, k_end] = sub(nl.active);
+      if (b.live.size() < k_end - k_begin) b.live.resize(k_end - k_begin);
+      std::size_t live = 0;
+      for (std::size_t k = k_begin; k < k_end; ++k) {
+        b.live[live] = nl.active[k];
+        live += !(double(nl.clearance[k]) > clear_above);
+      }
+      // Every particle that may get a contribution starts at zero: the receivers and the live
+      // owners. The others keep the zero of the list build or of an earlier step (an owner that
+      // was live once stays live until the next build, the bound only grows), so zeroing them
+      // too is harmless: the whole range where most particles have partners, else the two lists
+      // (branch-free; a particle in both is zeroed twice).
       if (nl.active.size() + nl.receivers.size() > n) {
         for (double* c :
              {p.fx.data(), p.fy.data(), p.fz.data(), p.tx.data(), p.ty.data(), p.tz.data()})
           std::fill(c + a, c + e, 0.0);
       } else {
-        for (const auto* list : {&nl.receivers, &nl.active}) {
-          const auto [z_begin, z_end] = sub(*list);
-          for (std::size_t z = z_begin; z < z_end; ++z) {
+        const auto [v_begin, v_end] = sub(nl.receivers);
+        const std::pair<const std::uint32_t*, const std::uint32_t*> lists[2] = {
+            {nl.receivers.data() + v_begin, nl.receivers.data() + v_end},
+            {b.live.data(), b.live.data() + live}};
+        for (const auto& [list, list_end] : lists) {
+          const std::size_t z_end = std::size_t(list_end - list);
+          for (std::size_t z = 0; z < z_end; ++z) {
             if (z + kOwnersAhead < z_end) {  // sparse lists: each line is a miss, fetch ahead
-              const std::uint32_t ahead = (*list)[z + kOwnersAhead];
+              const std::uint32_t ahead = list[z + kOwnersAhead];
               for (double* c :
                    {p.fx.data(), p.fy.data(), p.fz.data(), p.tx.data(), p.ty.data(), p.tz.data()})
                 __builtin_prefetch(c + ahead, 1);
             }
-            const std::uint32_t i = (*list)[z];
+            const std::uint32_t i = list[z];
             p.fx[i] = p.fy[i] = p.fz[i] = 0.0;
             p.tx[i] = p.ty[i] = p.tz[i] = 0.0;
           }
@@ -642,8 +662,7 @@ double contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
         c.skip_below(a);
         cursors.push_back(c);
       }
-      const auto [k_begin, k_end] = sub(nl.active);
-      const std::uint32_t* act = nl.active.data();
+      const std::uint32_t* act = b.live.data();
       std::uint32_t moved = a;  // motion: [a, moved) has moved
       double speed2 = 0.0;
       const auto move_below = [&](std::uint32_t to) {
@@ -662,9 +681,9 @@ double contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
       const bool all_slots = scratch.slots == ContactScratch::Slots::kChosen
                                  ? b.all_slots_steps > 0
                                  : scratch.slots == ContactScratch::Slots::kAll;
-      for (std::size_t first = k_begin; first < k_end;) {
-        const std::size_t last = all_slots ? find_touching<true>(p, nl, b, act, first, k_end, e)
-                                           : find_touching<false>(p, nl, b, act, first, k_end, e);
+      for (std::size_t first = 0; first < live;) {
+        const std::size_t last = all_slots ? find_touching<true>(p, nl, b, act, first, live, e)
+                                           : find_touching<false>(p, nl, b, act, first, live, e);
         evaluate(p, nl, b, law, dt, uniform_inv_mass, nl.uniform_radius);
         // The torque pass reads the cross pairs with copies of the cursors; the force pass,
         // second, advances them.

@@ -1,5 +1,6 @@
 #pragma once
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "kernels/contact/linear_spring_dashpot.hpp"
@@ -22,6 +23,7 @@ struct alignas(64) ContactPairs {
   std::vector<std::uint32_t> ended;  // slots found apart (their history is dropped)
   std::size_t ended_count = 0;
   std::vector<std::uint32_t> work;  // particles of the block with something to sum
+  std::vector<std::uint32_t> live;  // the range's owners not passed by this step, ascending
   std::size_t work_count = 0;
   // A range's share of touching slots (counted by the touching search) and the steps left
   // that take all slots instead (contact_pass.cpp).
@@ -41,6 +43,9 @@ struct ContactScratch {
   // Which slots the contact law sees: chosen per range from the share of touching slots, or
   // (tests) always only the touching ones or always all. The results are the same bits.
   enum class Slots { kChosen, kTouching, kAll } slots = Slots::kChosen;
+  // Whether owners whose clearance (NeighbourList) exceeds twice the displacement bound are
+  // passed by (tests compare with false: the same bits).
+  bool skip_clear_owners = true;
   std::vector<ContactPairs> cross;
   std::vector<ContactPairs> own;  // per range: the pairs of its current block
   std::size_t bytes() const;
@@ -60,6 +65,10 @@ struct ContactScratch {
 /// state after that in the pass (its pairs with lower owners were evaluated before, its pairs
 /// across ranges before the sweep). Returns the largest speed after the kick (+infinity if one
 /// is not finite), the same bits as contact_pass then integrate_pass; 0 without `motion`.
+///
+/// `moved_since_build` bounds how far any particle has moved since the list was built [m]:
+/// owners farther than twice that from all their partners are passed by (NeighbourList::
+/// clearance); infinity passes none by.
 struct FusedMotion {
   Vec3<double> body_accel;  // gravity minus the frame acceleration [m/s^2]
   double dt;                // [s]
@@ -67,7 +76,8 @@ struct FusedMotion {
 double contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
                     const LinearSpringDashpot::Coefficients& law, double dt,
                     double uniform_inv_mass, ContactScratch& scratch,
-                    const FusedMotion* motion = nullptr);
+                    const FusedMotion* motion = nullptr,
+                    double moved_since_build = std::numeric_limits<double>::infinity());
 void contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
                   const LinearSpringDashpot::Coefficients& law, double dt,
                   double uniform_inv_mass = 0.0);

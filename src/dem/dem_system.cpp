@@ -37,8 +37,8 @@ void DemSystem::prepare_neighbours() {
 }
 
 void DemSystem::compute_forces() {
-  contact_pass(m_p, m_list, m_config.box, m_law, m_config.dt, m_uniform_inv_mass,
-               m_contact_scratch);
+  contact_pass(m_p, m_list, m_config.box, m_law, m_config.dt, m_uniform_inv_mass, m_contact_scratch,
+               nullptr, m_moved_bound);
 }
 
 void DemSystem::integrate() {
@@ -48,7 +48,7 @@ void DemSystem::integrate() {
 void DemSystem::advance() {
   const FusedMotion motion{body_acceleration(), m_config.dt};
   finish_step(contact_pass(m_p, m_list, m_config.box, m_law, m_config.dt, m_uniform_inv_mass,
-                           m_contact_scratch, &motion));
+                           m_contact_scratch, &motion, m_moved_bound));
 }
 
 void DemSystem::finish_step(double v_max) {

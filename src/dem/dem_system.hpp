@@ -60,6 +60,7 @@ class DemSystem {
   /// thread). The results do not depend on it; tests check that.
   void set_contact_ranges(std::size_t ranges) { m_contact_scratch.ranges = ranges; }
   void set_contact_slots(ContactScratch::Slots slots) { m_contact_scratch.slots = slots; }
+  void set_skip_clear_owners(bool skip) { m_contact_scratch.skip_clear_owners = skip; }
   const NeighbourList& neighbours() const { return m_list; }
   NeighbourList& neighbours() { return m_list; }
   std::uint64_t steps() const { return m_steps; }

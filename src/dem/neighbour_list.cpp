@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <limits>
 #include <type_traits>
 #include <utility>
@@ -15,7 +16,7 @@ namespace pollen {
 std::size_t NeighbourList::bytes() const {
   return offsets.capacity() * 4 + partner.capacity() * 4 +
          (xi_x.capacity() + xi_y.capacity() + xi_z.capacity()) * 4 + has_lower.capacity() +
-         (active.capacity() + receivers.capacity()) * 4;
+         (active.capacity() + receivers.capacity() + clearance.capacity()) * 4;
 }
 
 std::size_t NeighbourList::find(std::uint32_t i, std::uint32_t j, double& sign) const {
@@ -102,6 +103,79 @@ void find_partners(const ParticleStore& p, std::uint32_t i, const CellList::RowC
       partners.push_back(n + w);
   }
 }
+// Each old pair with history moves to the list of its new lower index, negated if the order
+// of the two flipped. Pairs are unique, so every new slot is written at most once.
+void carry_history(const NeighbourList& old, const std::vector<std::uint32_t>& new_of_old,
+                   NeighbourList& out) {
+  const auto n = static_cast<std::uint32_t>(out.particles());
+  const auto n_old = static_cast<std::uint32_t>(old.particles());
+  if (n_old == 0 || new_of_old.empty()) return;
+  parallel_for(tbb::blocked_range<std::uint32_t>(0, n_old, 4096), [&](const auto& r) {
+    for (std::uint32_t o = r.begin(); o != r.end(); ++o) {
+      const std::uint32_t a = new_of_old[o];
+      if (a == kRemoved) continue;
+      for (std::uint32_t t = old.offsets[o]; t < old.offsets[o + 1]; ++t) {
+        if (old.xi_x[t] == 0.0f && old.xi_y[t] == 0.0f && old.xi_z[t] == 0.0f) continue;
+        const std::uint32_t q_old = old.partner[t];
+        std::uint32_t owner = a, q;
+        float sign = 1.0f;
+        if (q_old < n_old) {
+          q = new_of_old[q_old];
+          if (q == kRemoved) continue;
+          if (q < a) {
+            owner = q;
+            q = a;
+            sign = -1.0f;
+          }
+        } else {
+          q = n + (q_old - n_old);  // walls keep their number
+        }
+        for (std::uint32_t s = out.offsets[owner]; s < out.offsets[owner + 1]; ++s) {
+          if (out.partner[s] == q) {
+            out.xi_x[s] = sign * old.xi_x[t];
+            out.xi_y[s] = sign * old.xi_y[t];
+            out.xi_z[s] = sign * old.xi_z[t];
+            break;
+          }
+        }
+      }
+    }
+  });
+}
+
+// NeighbourList::clearance, after the history is in place. The gaps are computed in double
+// and stored rounded towards -infinity, so a stored clearance never exceeds the gap.
+void set_clearance(const ParticleStore& p, const BoxWalls& walls, NeighbourList& out) {
+  const auto n = static_cast<std::uint32_t>(out.particles());
+  out.clearance.clear();
+  if (out.clearance.capacity() > 2 * out.active.size()) out.clearance.shrink_to_fit();
+  out.clearance.resize(out.active.size());
+  parallel_for(tbb::blocked_range<std::size_t>(0, out.active.size(), 4096), [&](const auto& r) {
+    for (std::size_t k = r.begin(); k != r.end(); ++k) {
+      const std::uint32_t i = out.active[k];
+      const double pos[3] = {p.x[i], p.y[i], p.z[i]};
+      const double r_i = p.radius[i];
+      double gap = std::numeric_limits<double>::infinity();
+      for (std::uint32_t s = out.offsets[i]; s < out.offsets[i + 1]; ++s) {
+        if (out.xi_x[s] != 0.0f || out.xi_y[s] != 0.0f || out.xi_z[s] != 0.0f) {
+          gap = -std::numeric_limits<double>::infinity();
+          break;
+        }
+        const std::uint32_t j = out.partner[s];
+        if (j < n) {
+          const double dx = pos[0] - p.x[j], dy = pos[1] - p.y[j], dz = pos[2] - p.z[j];
+          gap = std::min(gap, std::sqrt(dx * dx + dy * dy + dz * dz) - (r_i + double(p.radius[j])));
+        } else {  // the plane, also over an opening (a smaller gap is safe)
+          const unsigned w = j - n;
+          gap = std::min(gap, walls.gap(w, pos[BoxWalls::axis(w)]) - r_i);
+        }
+      }
+      auto c = static_cast<float>(gap);
+      if (double(c) > gap) c = std::nextafter(c, -std::numeric_limits<float>::infinity());
+      out.clearance[k] = c;
+    }
+  });
+}
 }  // namespace
 
 void build_neighbour_list(const ParticleStore& p, const CellList& cells, const BoxWalls& walls,
@@ -156,8 +230,7 @@ void build_neighbour_list(const ParticleStore& p, const CellList& cells, const B
   out.xi_y.resize(slots);
   out.xi_z.resize(slots);
 
-  // Pass 2: copy partners into place and carry the history over from the old list.
-  const auto n_old = static_cast<std::uint32_t>(old.particles());
+  // Pass 2: copy partners into place (the history follows at the end, carry_history).
   parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const auto& r) {
     for (std::size_t ch = r.begin(); ch != r.end(); ++ch) {
       const auto& partners = scratch.chunk_partners[ch];
@@ -215,40 +288,8 @@ void build_neighbour_list(const ParticleStore& p, const CellList& cells, const B
         return std::pair<float, float>{std::min(a.first, b.first), std::max(a.second, b.second)};
       });
   out.uniform_radius = n > 0 && r_min == r_max;
-  if (n_old == 0 || new_of_old.empty()) return;
-  // Each old pair with history moves to the list of its new lower index, negated if the order
-  // of the two flipped. Pairs are unique, so every new slot is written at most once.
-  parallel_for(tbb::blocked_range<std::uint32_t>(0, n_old, 4096), [&](const auto& r) {
-    for (std::uint32_t o = r.begin(); o != r.end(); ++o) {
-      const std::uint32_t a = new_of_old[o];
-      if (a == kRemoved) continue;
-      for (std::uint32_t t = old.offsets[o]; t < old.offsets[o + 1]; ++t) {
-        if (old.xi_x[t] == 0.0f && old.xi_y[t] == 0.0f && old.xi_z[t] == 0.0f) continue;
-        const std::uint32_t q_old = old.partner[t];
-        std::uint32_t owner = a, q;
-        float sign = 1.0f;
-        if (q_old < n_old) {
-          q = new_of_old[q_old];
-          if (q == kRemoved) continue;
-          if (q < a) {
-            owner = q;
-            q = a;
-            sign = -1.0f;
-          }
-        } else {
-          q = n + (q_old - n_old);  // walls keep their number
-        }
-        for (std::uint32_t s = out.offsets[owner]; s < out.offsets[owner + 1]; ++s) {
-          if (out.partner[s] == q) {
-            out.xi_x[s] = sign * old.xi_x[t];
-            out.xi_y[s] = sign * old.xi_y[t];
-            out.xi_z[s] = sign * old.xi_z[t];
-            break;
-          }
-        }
-      }
-    }
-  });
+  carry_history(old, new_of_old, out);
+  set_clearance(p, walls, out);
 }
 
 }  // namespace pollen

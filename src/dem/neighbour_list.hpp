@@ -30,8 +30,15 @@ struct NeighbourList {
   std::vector<std::uint8_t> has_lower;   // 1: the particle is a partner in some lower list
   std::vector<std::uint32_t> active;     // particles with a list of their own, ascending
   std::vector<std::uint32_t> receivers;  // particles with has_lower, ascending
-  std::uint32_t max_span = 0;            // largest j - i over the particle pairs
-  bool uniform_radius = false;           // every particle has the same radius
+  // Per entry of `active`: the smallest gap [m] at the build between the particle and any of
+  // its partners (surface to surface; to a wall's plane), or -infinity if some of its slots
+  // carried tangential history into the build. Two particles that have each moved at most m
+  // since the build are at least gap - 2 m apart, so while 2 m stays below its clearance a
+  // particle has no contact of its own and no history to drop, and the contact pass passes it
+  // by (in a suspension most particles with partners are in that state most of the time).
+  std::vector<float> clearance;
+  std::uint32_t max_span = 0;   // largest j - i over the particle pairs
+  bool uniform_radius = false;  // every particle has the same radius
 
   /// Slot of the pair (i, j) (either order; j may be a wall n + w), or slots() if none;
   /// `sign` is +1 if the stored stretch is seen from i, -1 if from j.

@@ -21,7 +21,8 @@ constexpr int kStepDivisor = 20;
 constexpr int kStepDivisor = 1;
 #endif
 
-ParticleStore run_layer(int threads, ContactScratch::Slots slots = ContactScratch::Slots::kChosen) {
+ParticleStore run_layer(int threads, ContactScratch::Slots slots = ContactScratch::Slots::kChosen,
+                        bool skip_clear_owners = true) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   const double d = kPaperDiameter;
   DemConfig c = paper_particle_config();
@@ -37,6 +38,7 @@ ParticleStore run_layer(int threads, ContactScratch::Slots slots = ContactScratc
   generate_layer(layer, p);
   DemSystem dem(c, std::move(p));
   dem.set_contact_slots(slots);
+  dem.set_skip_clear_owners(skip_clear_owners);
   for (int s = 0; s < 3000 / kStepDivisor; ++s) dem.step();
   EXPECT_GT(dem.rebuilds(), kStepDivisor == 1 ? 2u : 0u);
   return dem.particles();
@@ -136,6 +138,25 @@ TEST(ThreadDeterminism, AllSlotsOrTouchingOnlyGiveTheSameBits) {
     return dem.particles();
   };
   expect_identical(bed(ContactScratch::Slots::kTouching), bed(ContactScratch::Slots::kAll));
+}
+
+// The contact pass passes by owners farther from all their partners than twice the
+// displacement bound since the build (NeighbourList::clearance): they can have no contact and
+// no history. Passing none by must give the same bits: on the layer (contacts form and end,
+// walls, history carried across re-sorts, where owners with history are never passed by) and
+// on the suspension (most owners passed by most of the time).
+TEST(ThreadDeterminism, PassingClearOwnersByGivesTheSameBits) {
+  expect_identical(run_layer(2), run_layer(2, ContactScratch::Slots::kChosen, false));
+  auto suspension = [](bool skip) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+    Workload w = make_workload(WorkloadKind::kSuspension, 20000);
+    DemSystem dem(w.config, std::move(w.particles));
+    dem.set_contact_ranges(3);
+    dem.set_skip_clear_owners(skip);
+    for (int s = 0; s < 600 / kStepDivisor; ++s) dem.step();
+    return dem.particles();
+  };
+  expect_identical(suspension(true), suspension(false));
 }
 
 }  // namespace
