@@ -94,9 +94,12 @@ struct LinearSpringDashpot {
     Vec3<T> f_t = -(T(c.k_t) * xi_t) - eta_t * v_t;
     const T f_t_len2 = dot(f_t, f_t);
     const T f_t_max = T(c.mu) * simd::select(f_n < zero, -f_n, f_n);
-    const auto slips = f_t_len2 > f_t_max * f_t_max;
-    // The square root and division only when some lane slips (the same bits either way: a
-    // lane that sticks scales by exactly 1).
+    // Lanes out of contact have no normal force, so they would all count as slipping; their
+    // force, torque and stretch are set to zero below whatever f_t is, so they are left out.
+    const auto slips = simd::both(in_contact, f_t_len2 > f_t_max * f_t_max);
+    // The square root and division only when some lane in contact slips (the same bits either
+    // way: a lane that sticks scales by exactly 1). In a packed bed, where the list's slots
+    // include pairs just apart, this skips most of them.
     if (simd::any(slips)) {
       const T scale =
           simd::select(slips, f_t_max / simd::sqrt(simd::select(slips, f_t_len2, T(1.0))), T(1.0));

@@ -29,6 +29,16 @@ xsimd::batch<double, A> select(const xsimd::batch_bool<double, A>& mask,
   return xsimd::select(mask, a, b);
 }
 
+/// Lane-wise a and b.
+inline bool both(bool a, bool b) {
+  return a && b;
+}
+template <class A>
+xsimd::batch_bool<double, A> both(const xsimd::batch_bool<double, A>& a,
+                                  const xsimd::batch_bool<double, A>& b) {
+  return a & b;
+}
+
 /// Whether any lane of a mask is set.
 inline bool any(bool mask) {
   return mask;
