@@ -39,6 +39,11 @@
 #   RESULTS           if set, a file to which one JSON line per workload is appended
 #   WAIT_IDLE         seconds to wait, before each timed run, for other processes to
 #                     leave the CPUs idle (default 0: only warn)
+#   REPEAT            rounds (default 1). With R > 1 the whole comparison runs R times, so
+#                     that pollen and LIGGGHTS alternate (pollen, LIGGGHTS, pollen, ...), and
+#                     a last table gives per workload the median throughput of each code, the
+#                     median of the R ratios and their range. The speed of a shared machine
+#                     drifts by tens of percent within an hour: one round is one sample.
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -68,6 +73,34 @@ RESULTS="${RESULTS:-}"
 
 die() { echo "compare_liggghts: error: $*" >&2; exit 2; }
 say() { echo "compare_liggghts: $*" >&2; }
+
+REPEAT="${REPEAT:-1}"
+[[ "$REPEAT" =~ ^[0-9]+$ && "$REPEAT" -gt 0 ]] || die "REPEAT must be a positive integer (got '$REPEAT')"
+if [[ "$REPEAT" -gt 1 ]]; then
+  rounds="$(mktemp "${TMPDIR:-/tmp}/compare_liggghts_rounds.XXXXXX")"
+  trap 'rm -f "$rounds"' EXIT
+  for ((round = 1; round <= REPEAT; ++round)); do
+    say "round $round of $REPEAT"
+    REPEAT=1 RESULTS="$rounds" "${BASH_SOURCE[0]}" "$@"
+  done
+  [[ -z "${RESULTS:-}" ]] || cat "$rounds" >>"$RESULTS"
+  python3 - "$rounds" "$REPEAT" <<'EOF'
+import json, statistics, sys
+recs = [json.loads(l) for l in open(sys.argv[1]) if l.strip()]
+print()
+print("medians over %s rounds (pollen and LIGGGHTS alternating)" % sys.argv[2])
+print("%10s  %16s  %18s  %12s  %13s" % ("workload", "pollen p-steps/s", "LIGGGHTS p-steps/s",
+                                         "median ratio", "ratio range"))
+for w in dict.fromkeys(r["workload"] for r in recs):
+    rs = [r for r in recs if r["workload"] == w]
+    ratios = [r["ratio"] for r in rs]
+    print("%10s  %16.4g  %18.4g  %12.3g  %6.3g-%-6.3g" % (
+        w, statistics.median(r["pollen_particle_steps_per_second"] for r in rs),
+        statistics.median(r["liggghts_particle_steps_per_second"] for r in rs),
+        statistics.median(ratios), min(ratios), max(ratios)))
+EOF
+  exit 0
+fi
 
 # ---- prerequisites ---------------------------------------------------------
 [[ "$N" =~ ^[0-9]+$ && "$N" -gt 0 ]] || die "N must be a positive integer (got '$N')"
