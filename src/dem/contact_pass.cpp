@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -46,7 +47,7 @@ std::size_t ContactPairs::bytes() const {
 }
 
 std::size_t ContactScratch::bytes() const {
-  std::size_t b = 0;
+  std::size_t b = forced.capacity() * 8;
   for (const auto& c : cross) b += c.bytes();
   for (const auto& c : own) b += c.bytes();
   return b;
@@ -385,13 +386,19 @@ struct CrossCursor {
   }
 };
 
+// ContactScratch::forced: particle i's force or torque was written this step.
+inline void mark_forced(std::uint64_t* forced, std::uint32_t i) {
+  forced[i >> 6] |= std::uint64_t{1} << (i & 63);
+}
+
 // Phase 3: each particle of the block's work list sums, after the contributions of its lower
 // partners already in p.f, p.t, its own pairs in list order (and gives each partner its share),
 // then its pairs with later ranges, then its walls. Torques first, then forces and walls: one
 // component set at a time keeps the loop's pointers in registers.
 //   a*: the particle sums (p.t or p.f); own*: the pair values for the owner; other*: for the
 //   partner (added; for forces the owner's value is subtracted instead).
-template <bool kForce>
+//   kMark: mark the particles written in `forced` (forces only).
+template <bool kForce, bool kMark = false>
 [[gnu::always_inline]] inline void sum_part(
     double* __restrict ax, double* __restrict ay, double* __restrict az,
     const double* __restrict own_x, const double* __restrict own_y, const double* __restrict own_z,
@@ -400,7 +407,8 @@ template <bool kForce>
     const std::uint32_t* __restrict bj, std::size_t count, const std::uint32_t* __restrict work,
     std::size_t work_count, const std::uint32_t* __restrict offsets, CrossCursor* cursors,
     std::size_t cursor_count, ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
-    const LinearSpringDashpot::Coefficients& law, double dt, double uniform_sqrt_m = 0.0) {
+    const LinearSpringDashpot::Coefficients& law, double dt, std::uint64_t* __restrict forced,
+    double uniform_sqrt_m = 0.0) {
   const auto n = static_cast<std::uint32_t>(p.size());
   std::size_t k = 0;
   for (std::size_t m = 0; m < work_count; ++m) {
@@ -432,6 +440,7 @@ template <bool kForce>
         ax[j] -= own_x[k];
         ay[j] -= own_y[k];
         az[j] -= own_z[k];
+        if constexpr (kMark) mark_forced(forced, j);
       } else {
         ax[j] += other_x[k];
         ay[j] += other_y[k];
@@ -472,6 +481,7 @@ template <bool kForce>
     ax[i] = a.x;
     ay[i] = a.y;
     az[i] = a.z;
+    if constexpr (kMark) mark_forced(forced, i);
   }
 }
 
@@ -484,18 +494,25 @@ template <bool kForce>
   const double* oz = uniform_radius ? b.tz.data() : b.uz.data();
   sum_part<false>(p.tx.data(), p.ty.data(), p.tz.data(), b.tx.data(), b.ty.data(), b.tz.data(), ox,
                   oy, oz, b.i.data(), b.j.data(), b.count, b.work.data(), b.work_count,
-                  nl.offsets.data(), cursors, cursor_count, p, nl, walls, law, dt);
+                  nl.offsets.data(), cursors, cursor_count, p, nl, walls, law, dt, nullptr);
 }
 
 [[gnu::noinline]] void sum_forces(ParticleStore& p, NeighbourList& nl, const ContactPairs& b,
                                   CrossCursor* cursors, std::size_t cursor_count,
                                   const BoxWalls& walls,
                                   const LinearSpringDashpot::Coefficients& law, double dt,
-                                  double uniform_sqrt_m = 0.0) {
-  sum_part<true>(p.fx.data(), p.fy.data(), p.fz.data(), b.fx.data(), b.fy.data(), b.fz.data(),
-                 nullptr, nullptr, nullptr, b.i.data(), b.j.data(), b.count, b.work.data(),
-                 b.work_count, nl.offsets.data(), cursors, cursor_count, p, nl, walls, law, dt,
-                 uniform_sqrt_m);
+                                  std::uint64_t* forced, double uniform_sqrt_m = 0.0) {
+  const auto sum = [&](auto mark) {
+    sum_part<true, decltype(mark)::value>(
+        p.fx.data(), p.fy.data(), p.fz.data(), b.fx.data(), b.fy.data(), b.fz.data(), nullptr,
+        nullptr, nullptr, b.i.data(), b.j.data(), b.count, b.work.data(), b.work_count,
+        nl.offsets.data(), cursors, cursor_count, p, nl, walls, law, dt, forced, uniform_sqrt_m);
+  };
+  if (forced) {
+    sum(std::true_type{});
+  } else {
+    sum(std::false_type{});
+  }
 }
 
 // Cross pairs of a boundary are collected over windows of this many owners, one task each.
@@ -549,7 +566,8 @@ double contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
       else
         hi = mid;
     }
-    bound[r] = lo;
+    // On a word of ContactScratch::forced, so that each word is written by one range.
+    bound[r] = std::max(bound[r - 1], lo & ~std::uint32_t{63});
   }
 
   // Cross pairs of boundary r (owner i < bound[r] <= partner j < bound[r + 1]): the owners lie
@@ -585,6 +603,15 @@ double contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
     }
   });
 
+  // Where few particles have partners (a suspension), the motion skips reading the force and
+  // torque of particles not written this step (they are +0), 64 at a time: the sums mark the
+  // particles they write. Where most do (a bed), every word would be marked: no marks.
+  const bool sparse = nl.active.size() + nl.receivers.size() <= n;
+  std::uint64_t* forced = nullptr;
+  if (motion && sparse) {
+    scratch.forced.assign((std::size_t{n} + 63) / 64, 0);
+    forced = scratch.forced.data();
+  }
   if (scratch.own.size() < ranges) scratch.own.resize(ranges);
   std::vector<double> range_speed2(ranges, 0.0);
   parallel_for(tbb::blocked_range<std::uint32_t>(0, ranges, 1), [&](const auto& rr) {
@@ -611,7 +638,7 @@ double contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
       // was live once stays live until the next build, the bound only grows), so zeroing them
       // too is harmless: the whole range where most particles have partners, else the two lists
       // (branch-free; a particle in both is zeroed twice).
-      if (nl.active.size() + nl.receivers.size() > n) {
+      if (!sparse) {
         for (double* c :
              {p.fx.data(), p.fy.data(), p.fz.data(), p.tx.data(), p.ty.data(), p.tz.data()})
           std::fill(c + a, c + e, 0.0);
@@ -651,6 +678,7 @@ double contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
           p.tx[j] += ux[q];
           p.ty[j] += uy[q];
           p.tz[j] += uz[q];
+          if (forced) mark_forced(forced, j);
         }
       }
       cursors.clear();
@@ -666,7 +694,8 @@ double contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
       std::uint32_t moved = a;  // motion: [a, moved) has moved
       double speed2 = 0.0;
       const auto move_below = [&](std::uint32_t to) {
-        speed2 = std::max(speed2, integrate_span(p, motion->body_accel, motion->dt, moved, to));
+        speed2 =
+            std::max(speed2, integrate_span(p, motion->body_accel, motion->dt, moved, to, forced));
         moved = to;
       };
       // All slots or only the touching ones (the same bits either way), by this range's share
@@ -690,7 +719,8 @@ double contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
         torque_cursors.assign(cursors.begin(), cursors.end());
         sum_torques(p, nl, b, nl.uniform_radius, torque_cursors.data(), torque_cursors.size(),
                     walls, law, dt);
-        sum_forces(p, nl, b, cursors.data(), cursors.size(), walls, law, dt, uniform_sqrt_m);
+        sum_forces(p, nl, b, cursors.data(), cursors.size(), walls, law, dt, forced,
+                   uniform_sqrt_m);
         // Every particle up to the block's last owner is complete (only lower owners add).
         if (motion) move_below(act[last - 1] + 1);
         first = last;

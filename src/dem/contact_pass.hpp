@@ -46,6 +46,9 @@ struct ContactScratch {
   // Whether owners whose clearance (NeighbourList) exceeds twice the displacement bound are
   // passed by (tests compare with false: the same bits).
   bool skip_clear_owners = true;
+  // Bit i: particle i's force or torque was written this step (where few particles have
+  // partners; contact_pass.cpp). The others keep force and torque +0.
+  std::vector<std::uint64_t> forced;
   std::vector<ContactPairs> cross;
   std::vector<ContactPairs> own;  // per range: the pairs of its current block
   std::size_t bytes() const;

@@ -15,15 +15,23 @@ namespace pollen {
 namespace {
 
 // The kick and drift of particles [begin, end); returns the largest squared speed (+inf for
-// a non-finite one).
-template <bool kFluid>
+// a non-finite one). !kContact: their contact force and torque are +0 and are not read (the
+// same bits: +0 * inv_m = +0 * 1 = +0 for any finite inv_m >= 0, and no torque leaves w as
+// it is).
+template <bool kFluid, bool kContact>
 double integrate_span(ParticleStore& p, const Vec3<double>& g, double dt, std::size_t begin,
                       std::size_t end) {
   double acc = 0.0;
   simd::for_each_lane(begin, end, [&](auto lane) {
     using T = decltype(lane.load(p.x.data()));
-    const T inv_m = lane.load(p.inv_mass.data());
-    T fx = lane.load(p.fx.data()), fy = lane.load(p.fy.data()), fz = lane.load(p.fz.data());
+    const T zero(0.0);
+    T inv_m(1.0), fx = zero, fy = zero, fz = zero;
+    if constexpr (kContact || kFluid) inv_m = lane.load(p.inv_mass.data());
+    if constexpr (kContact) {
+      fx = lane.load(p.fx.data());
+      fy = lane.load(p.fy.data());
+      fz = lane.load(p.fz.data());
+    }
     if constexpr (kFluid) {  // contact + fluid force
       fx = fx + lane.load(p.ffx.data());
       fy = fy + lane.load(p.ffy.data());
@@ -41,13 +49,14 @@ double integrate_span(ParticleStore& p, const Vec3<double>& g, double dt, std::s
     // Without torque the rotation keeps its bits (w + dt * 0 = w: w is never -0, it
     // starts at +0 and a sum that cancels rounds to +0), so a vector of particles with no
     // torque (most of a suspension) skips reading and writing w: 200 -> 152 B/particle.
-    const T zero(0.0);
-    const T tx = lane.load(p.tx.data()), ty = lane.load(p.ty.data()), tz = lane.load(p.tz.data());
-    if (simd::any((tx != zero) | (ty != zero) | (tz != zero))) {
-      const T inv_i = inverse_inertia(inv_m, lane.load(p.radius.data()));
-      lane.store(p.wx.data(), kick(lane.load(p.wx.data()), tx, inv_i, zero, dt));
-      lane.store(p.wy.data(), kick(lane.load(p.wy.data()), ty, inv_i, zero, dt));
-      lane.store(p.wz.data(), kick(lane.load(p.wz.data()), tz, inv_i, zero, dt));
+    if constexpr (kContact) {
+      const T tx = lane.load(p.tx.data()), ty = lane.load(p.ty.data()), tz = lane.load(p.tz.data());
+      if (simd::any((tx != zero) | (ty != zero) | (tz != zero))) {
+        const T inv_i = inverse_inertia(inv_m, lane.load(p.radius.data()));
+        lane.store(p.wx.data(), kick(lane.load(p.wx.data()), tx, inv_i, zero, dt));
+        lane.store(p.wy.data(), kick(lane.load(p.wy.data()), ty, inv_i, zero, dt));
+        lane.store(p.wz.data(), kick(lane.load(p.wz.data()), tz, inv_i, zero, dt));
+      }
     }
     const T speed2 = vx * vx + vy * vy + vz * vz;
     // A non-finite speed must not vanish in the max (NaN compares false): count it as
@@ -59,12 +68,29 @@ double integrate_span(ParticleStore& p, const Vec3<double>& g, double dt, std::s
   return acc;
 }
 
+// Runs of 64 particles (one word of `forced`) without a written force take the path that does
+// not read it (100 of 152 B/particle).
+template <bool kFluid>
+double integrate_span(ParticleStore& p, const Vec3<double>& g, double dt, std::size_t begin,
+                      std::size_t end, const std::uint64_t* forced) {
+  if (forced == nullptr) return integrate_span<kFluid, true>(p, g, dt, begin, end);
+  double acc = 0.0;
+  for (std::size_t a = begin; a < end;) {
+    const std::size_t word = a / 64;
+    const std::size_t e = std::min(end, (word + 1) * 64);
+    acc = std::max(acc, forced[word] != 0 ? integrate_span<kFluid, true>(p, g, dt, a, e)
+                                          : integrate_span<kFluid, false>(p, g, dt, a, e));
+    a = e;
+  }
+  return acc;
+}
+
 }  // namespace
 
 double integrate_span(ParticleStore& p, const Vec3<double>& g, double dt, std::size_t begin,
-                      std::size_t end) {
-  return p.has_fluid_force ? integrate_span<true>(p, g, dt, begin, end)
-                           : integrate_span<false>(p, g, dt, begin, end);
+                      std::size_t end, const std::uint64_t* forced) {
+  return p.has_fluid_force ? integrate_span<true>(p, g, dt, begin, end, forced)
+                           : integrate_span<false>(p, g, dt, begin, end, forced);
 }
 
 double integrate_pass(ParticleStore& p, const Vec3<double>& g, double dt) {

@@ -1,5 +1,6 @@
 #pragma once
 #include <cstddef>
+#include <cstdint>
 
 #include "kernels/vec3.hpp"
 #include "src/particles/particle_store.hpp"
@@ -14,8 +15,9 @@ double integrate_pass(ParticleStore& p, const Vec3<double>& body_accel, double d
 
 /// The same update for particles [begin, end) alone; returns the largest squared speed after
 /// the kick (+infinity if one is not finite). Each particle's result does not depend on the
-/// span it is updated in.
+/// span it is updated in. With `forced` (a bit per particle, ContactScratch::forced), the
+/// particles of a zero word are known to have contact force and torque +0: they are not read.
 double integrate_span(ParticleStore& p, const Vec3<double>& body_accel, double dt,
-                      std::size_t begin, std::size_t end);
+                      std::size_t begin, std::size_t end, const std::uint64_t* forced = nullptr);
 
 }  // namespace pollen
