@@ -20,6 +20,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <bit>
 #include <limits>
 #include <type_traits>
 #include <utility>
@@ -390,6 +391,11 @@ struct CrossCursor {
 inline void mark_forced(std::uint64_t* forced, std::uint32_t i) {
   forced[i >> 6] |= std::uint64_t{1} << (i & 63);
 }
+// Whether some component is not +0 (-0 counts: the skipping motion assumes +0).
+inline bool has_bits(const Vec3<double>& v) {
+  return (std::bit_cast<std::uint64_t>(v.x) | std::bit_cast<std::uint64_t>(v.y) |
+          std::bit_cast<std::uint64_t>(v.z)) != 0;
+}
 
 // Phase 3: each particle of the block's work list sums, after the contributions of its lower
 // partners already in p.f, p.t, its own pairs in list order (and gives each partner its share),
@@ -481,7 +487,11 @@ template <bool kForce, bool kMark = false>
     ax[i] = a.x;
     ay[i] = a.y;
     az[i] = a.z;
-    if constexpr (kMark) mark_forced(forced, i);
+    // Only where something is not +0: the particles near a wall are owners every step, and
+    // marking them all would mark about every word.
+    if constexpr (kMark) {
+      if (has_bits(a) || has_bits(Vec3<double>{p.tx[i], p.ty[i], p.tz[i]})) mark_forced(forced, i);
+    }
   }
 }
 
