@@ -637,11 +637,17 @@ double contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
       };
       // The range's owners that may touch a partner or have history to drop (branch-free).
       const auto [k_begin, k_end] = sub(nl.active);
-      if (b.live.size() < k_end - k_begin) b.live.resize(k_end - k_begin);
-      std::size_t live = 0;
-      for (std::size_t k = k_begin; k < k_end; ++k) {
-        b.live[live] = nl.active[k];
-        live += !(double(nl.clearance[k]) > clear_above);
+      // Where none can be passed by (a bed: every owner touches), the list itself.
+      const std::uint32_t* act = nl.active.data() + k_begin;
+      std::size_t live = k_end - k_begin;
+      if (double(nl.max_clearance) > clear_above) {
+        if (b.live.size() < live) b.live.resize(live);
+        live = 0;
+        for (std::size_t k = k_begin; k < k_end; ++k) {
+          b.live[live] = nl.active[k];
+          live += !(double(nl.clearance[k]) > clear_above);
+        }
+        act = b.live.data();
       }
       // Every particle that may get a contribution starts at zero: the receivers and the live
       // owners. The others keep the zero of the list build or of an earlier step (an owner that
@@ -655,8 +661,7 @@ double contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
       } else {
         const auto [v_begin, v_end] = sub(nl.receivers);
         const std::pair<const std::uint32_t*, const std::uint32_t*> lists[2] = {
-            {nl.receivers.data() + v_begin, nl.receivers.data() + v_end},
-            {b.live.data(), b.live.data() + live}};
+            {nl.receivers.data() + v_begin, nl.receivers.data() + v_end}, {act, act + live}};
         for (const auto& [list, list_end] : lists) {
           const std::size_t z_end = std::size_t(list_end - list);
           for (std::size_t z = 0; z < z_end; ++z) {
@@ -700,7 +705,6 @@ double contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
         c.skip_below(a);
         cursors.push_back(c);
       }
-      const std::uint32_t* act = b.live.data();
       std::uint32_t moved = a;  // motion: [a, moved) has moved
       double speed2 = 0.0;
       const auto move_below = [&](std::uint32_t to) {

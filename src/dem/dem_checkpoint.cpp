@@ -23,6 +23,7 @@ void DemSystem::save_state(BinaryWriter& out) const {
   out.vector("dem.list.active", m_list.active);
   out.vector("dem.list.receivers", m_list.receivers);
   out.vector("dem.list.clearance", m_list.clearance);
+  out.value("dem.list.max_clearance", m_list.max_clearance);
   out.value("dem.list.max_span", m_list.max_span);
   out.value("dem.list.uniform_radius", static_cast<std::uint8_t>(m_list.uniform_radius));
   out.vector("dem.removed", m_removed);
@@ -50,6 +51,7 @@ void DemSystem::load_state(BinaryReader& in) {
   in.vector("dem.list.active", m_list.active);
   in.vector("dem.list.receivers", m_list.receivers);
   in.vector("dem.list.clearance", m_list.clearance, m_list.active.size());
+  m_list.max_clearance = in.value<float>("dem.list.max_clearance");
   m_list.max_span = in.value<std::uint32_t>("dem.list.max_span");
   m_list.uniform_radius = in.value<std::uint8_t>("dem.list.uniform_radius") != 0;
   in.vector("dem.removed", m_removed);

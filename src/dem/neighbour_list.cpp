@@ -175,6 +175,14 @@ void set_clearance(const ParticleStore& p, const BoxWalls& walls, NeighbourList&
       out.clearance[k] = c;
     }
   });
+  out.max_clearance = parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, out.clearance.size(), 1 << 14),
+      -std::numeric_limits<float>::infinity(),
+      [&](const auto& r, float m) {
+        for (std::size_t k = r.begin(); k != r.end(); ++k) m = std::max(m, out.clearance[k]);
+        return m;
+      },
+      [](float a, float b) { return std::max(a, b); });
 }
 }  // namespace
 

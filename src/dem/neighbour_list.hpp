@@ -37,6 +37,7 @@ struct NeighbourList {
   // particle has no contact of its own and no history to drop, and the contact pass passes it
   // by (in a suspension most particles with partners are in that state most of the time).
   std::vector<float> clearance;
+  float max_clearance = 0.0f;   // the largest clearance (-infinity without owners)
   std::uint32_t max_span = 0;   // largest j - i over the particle pairs
   bool uniform_radius = false;  // every particle has the same radius
 
