@@ -132,8 +132,15 @@ unsigned CellList::RowCursor::rows(std::size_t c, std::array<Range, 9>& out, boo
   const auto ny = static_cast<std::int64_t>(g.dims[1]), nz = static_cast<std::int64_t>(g.dims[2]);
   m_on_face = ix == 0 || ix + 1 >= g.dims[0] || iy == 0 || iy + 1 >= ny || iz == 0 || iz + 1 >= nz;
   unsigned count = 0;
-  // Rows 0-3 (dz = -1, or dz = 0 and dy = -1) hold only smaller keys.
-  for (unsigned r = upper_only ? 4 : 0; r < 9; ++r) {
+  unsigned r = 0;
+  if (upper_only) {
+    // Rows 0-3 (dz = -1, or dz = 0 and dy = -1) hold only smaller keys. Of row 4, the cell's
+    // own, only the cell and the next one can hold particles after the cell's: no cursor.
+    const std::size_t hi = c + 1 + (ix + 1 < g.dims[0] && keys[c + 1] == k + 1);
+    out[count++] = {m_cells.m_cell_begin[c], m_cells.m_cell_begin[hi]};
+    r = 5;
+  }
+  for (; r < 9; ++r) {
     const std::int64_t s = row_start(g, k, ix, r);
     const std::uint64_t start = s > 0 ? static_cast<std::uint64_t>(s) : 0;
     // Between neighbouring cells a cursor mostly moves by 0 to 2. Keys ascend, so the move is

@@ -77,8 +77,9 @@ class CellList {
     };
     RowCursor(const CellList& cells, std::size_t first_cell);
     /// Fills up to 9 non-empty ranges for cell c; returns their count. With `upper_only`, only
-    /// the rows that can hold particles after those of cell c (the cell's own row and the rows
-    /// of larger keys: 5 of 9), which is all a half neighbour list needs.
+    /// the cells that can hold particles after those of cell c (the cell itself and the next
+    /// one in its row, then the 4 rows of larger keys), which is all a half neighbour list
+    /// needs; the first range is then cell c's, even where that is all.
     unsigned rows(std::size_t c, std::array<Range, 9>& out, bool upper_only = false);
     /// Whether the cell of the last rows() call lies in the outermost layer of the grid (the
     /// only cells whose particles can be within a cell size of the box walls).
