@@ -195,7 +195,7 @@ void build_neighbour_list(const ParticleStore& p, const CellList& cells, const B
   const std::size_t n_cells = cells.occupied_cells();
   const std::size_t chunks = (n_cells + kCellsPerChunk - 1) / kCellsPerChunk;
   scratch.chunk_partners.resize(chunks);
-  out.offsets.assign(std::size_t{n} + 1, 0);
+  out.offsets.resize(std::size_t{n} + 1);  // each written below: pass 1 (counts), the scan
   out.has_lower.resize(n);
 
   // Pass 1: partners per chunk of cells (each chunk's particles are contiguous).

@@ -65,7 +65,9 @@ void CellList::sort(const CellGrid& grid, std::vector<std::uint64_t>& keys) {
   std::partial_sum(m_chunk_counts.begin(), m_chunk_counts.end(), m_chunk_counts.begin());
   const std::size_t cells = m_chunk_counts[chunks];
   m_cells = cells;
-  m_cell_key.assign(cells + kSentinels, ~std::uint64_t{0});
+  // Every occupied cell's key is written below: only the sentinels need a value here.
+  m_cell_key.resize(cells + kSentinels);
+  std::fill(m_cell_key.begin() + cells, m_cell_key.end(), ~std::uint64_t{0});
   m_cell_begin.resize(cells + 1);
   parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const auto& r) {
     for (std::size_t c = r.begin(); c != r.end(); ++c) {
