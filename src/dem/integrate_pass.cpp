@@ -69,7 +69,7 @@ double integrate_span(ParticleStore& p, const Vec3<double>& g, double dt, std::s
 }
 
 // Runs of 64 particles (one word of `forced`) without a written force take the path that does
-// not read it (100 of 152 B/particle).
+// not read it: 100 B/particle moved instead of 152.
 template <bool kFluid>
 double integrate_span(ParticleStore& p, const Vec3<double>& g, double dt, std::size_t begin,
                       std::size_t end, const std::uint64_t* forced) {

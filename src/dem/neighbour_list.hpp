@@ -15,6 +15,7 @@
 // stretch needs precision relative to itself (its per-step increments in a resolved contact
 // are above 1e-3 of it), not relative to the box as positions do.
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "src/dem/box_walls.hpp"
@@ -37,7 +38,7 @@ struct NeighbourList {
   // particle has no contact of its own and no history to drop, and the contact pass passes it
   // by (in a suspension most particles with partners are in that state most of the time).
   std::vector<float> clearance;
-  float max_clearance = 0.0f;   // the largest clearance (-infinity without owners)
+  float max_clearance = -std::numeric_limits<float>::infinity();  // the largest clearance
   std::uint32_t max_span = 0;   // largest j - i over the particle pairs
   bool uniform_radius = false;  // every particle has the same radius
 

@@ -147,9 +147,9 @@ unsigned CellList::RowCursor::rows(std::size_t c, std::array<Range, 9>& out, boo
     const std::uint64_t start = s > 0 ? static_cast<std::uint64_t>(s) : 0;
     // Between neighbouring cells a cursor mostly moves by 0 to 2. Keys ascend, so the move is
     // the count of keys below the row's start among the next four: four independent loads
-    // (stepping one key at a time made each load wait for the one before, and cost a third of
-    // a dilute search), then a loop for the rare long moves (a new row). The sentinels, larger
-    // than any key, stop every scan.
+    // (stepping one key at a time made each load wait for the one before: 4 % of a dilute
+    // re-sort), then a loop for the rare long moves (a new row). The sentinels, larger than any
+    // key, stop every scan.
     std::size_t lo = m_lo[r];
     for (;;) {
       const std::size_t below = std::size_t(keys[lo] < start) + std::size_t(keys[lo + 1] < start) +
