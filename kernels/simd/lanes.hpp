@@ -87,6 +87,49 @@ T gather(const U* p, const std::uint32_t* idx) {
   }
 }
 
+/// Whether gather's index vector idx[0..W) takes only two values, its first and its last
+/// lane's (RepeatedGather then applies). Only for the 4-lane AVX2 vector; false otherwise.
+template <class T>
+bool two_values(const std::uint32_t* idx) {
+#if defined(__AVX2__)
+  if constexpr (width<T>() == 4)
+    return (idx[1] == idx[0] || idx[1] == idx[3]) && (idx[2] == idx[0] || idx[2] == idx[3]);
+#endif
+  (void)idx;
+  return false;
+}
+
+/// gather() of several columns through one index vector. kTwo (where two_values(idx)): two
+/// broadcasts and a blend per column instead of a load per lane and the shuffles that join
+/// them. The same values either way.
+template <class T, bool kTwo>
+struct RepeatedGather {
+  const std::uint32_t* idx;
+#if defined(__AVX2__)
+  __m256d first_lanes{};  // all ones in the lanes whose index is the first lane's
+#endif
+  explicit RepeatedGather(const std::uint32_t* i) : idx(i) {
+#if defined(__AVX2__)
+    if constexpr (kTwo && width<T>() == 4) {
+      __m128i lanes;
+      std::memcpy(&lanes, i, sizeof lanes);
+      first_lanes = _mm256_castsi256_pd(
+          _mm256_cvtepi32_epi64(_mm_cmpeq_epi32(lanes, _mm_set1_epi32(static_cast<int>(i[0])))));
+    }
+#endif
+  }
+  template <class U>
+  T operator()(const U* p) const {
+#if defined(__AVX2__)
+    if constexpr (kTwo && width<T>() == 4) {
+      return T(_mm256_blendv_pd(_mm256_set1_pd(static_cast<double>(p[idx[3]])),
+                                _mm256_set1_pd(static_cast<double>(p[idx[0]])), first_lanes));
+    }
+#endif
+    return gather<T>(p, idx);
+  }
+};
+
 /// Loads W contiguous floats (or one) widened to double.
 template <class T>
 T load_widened(const float* p) {

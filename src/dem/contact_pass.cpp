@@ -15,14 +15,12 @@
 // are the same for any cut, so the results do not depend on the number of ranges or threads.
 #include "src/dem/contact_pass.hpp"
 
-#include <immintrin.h>
 #include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <bit>
-#include <cstring>
 #include <limits>
 #include <type_traits>
 #include <utility>
@@ -80,55 +78,13 @@ template <class T, bool kUniformRadius>
   }
 }
 
-// The owners' values of a vector of pairs, gathered lane by lane, or (kTwo) where every lane's
-// owner is the first or the last lane's (owners in order, each with several pairs: a dense
-// bed), two broadcasts and a blend per column instead of a load per lane. The same values.
-template <class T, bool kTwo>
-struct OwnerLoads {
-  const std::uint32_t* idx;
-#if defined(__AVX2__)
-  __m256d first_lanes{};
-#endif
-  explicit OwnerLoads(const std::uint32_t* i) : idx(i) {
-#if defined(__AVX2__)
-    if constexpr (kTwo && simd::width<T>() == 4) {
-      __m128i lanes;
-      std::memcpy(&lanes, i, sizeof lanes);
-      first_lanes = _mm256_castsi256_pd(
-          _mm256_cvtepi32_epi64(_mm_cmpeq_epi32(lanes, _mm_set1_epi32(static_cast<int>(i[0])))));
-    }
-#endif
-  }
-  template <class U>
-  T operator()(const U* column) const {
-#if defined(__AVX2__)
-    if constexpr (kTwo && simd::width<T>() == 4) {
-      return T(_mm256_blendv_pd(_mm256_set1_pd(static_cast<double>(column[idx[3]])),
-                                _mm256_set1_pd(static_cast<double>(column[idx[0]])), first_lanes));
-    }
-#endif
-    return simd::gather<T>(column, idx);
-  }
-};
-
-// Whether the kTwo loads apply to the vector of pairs at owners i.
-template <class T>
-bool two_owners(const std::uint32_t* i) {
-#if defined(__AVX2__)
-  if constexpr (simd::width<T>() == 4)
-    return (i[1] == i[0] || i[1] == i[3]) && (i[2] == i[0] || i[2] == i[3]);
-#endif
-  (void)i;
-  return false;
-}
-
 template <class T, bool kUniformRadius, bool kTwo = false>
 [[gnu::always_inline]] inline void pair_normals(const ParticleStore& p, ContactPairs& b,
                                                 std::size_t k) {
   const std::uint32_t* i = b.i.data() + k;
   const std::uint32_t* j = b.j.data() + k;
   using simd::gather;
-  const OwnerLoads<T, kTwo> own(i);
+  const simd::RepeatedGather<T, kTwo> own(i);  // the owners' columns
   const Vec3<T> dx{own(p.x.data()) - gather<T>(p.x.data(), j),
                    own(p.y.data()) - gather<T>(p.y.data(), j),
                    own(p.z.data()) - gather<T>(p.z.data(), j)};
@@ -166,7 +122,7 @@ template <class T, bool kUniformMass, bool kPartnerTorque, bool kTwo = false>
 
   // Velocity of i's surface relative to j's at the contact point:
   //   v_rel = (v_i - v_j) - (r_i w_i + r_j w_j) x n
-  const OwnerLoads<T, kTwo> own(i);
+  const simd::RepeatedGather<T, kTwo> own(i);  // the owners' columns
   const Vec3<T> w_sum{r_i * own(p.wx.data()) + r_j * gather<T>(p.wx.data(), j),
                       r_i * own(p.wy.data()) + r_j * gather<T>(p.wy.data(), j),
                       r_i * own(p.wz.data()) + r_j * gather<T>(p.wz.data(), j)};
@@ -393,8 +349,10 @@ template <bool kUniformMass, bool kPartnerTorque>
   const std::size_t count = b.count;
   std::size_t k = 0;
   using simd::Batch;
+  // Owners come in order with several pairs each (a dense bed): a vector of pairs mostly has
+  // one or two, whose columns load as two broadcasts and a blend.
   for (; k + simd::kWidth <= count; k += simd::kWidth) {
-    if (two_owners<Batch>(b.i.data() + k)) {
+    if (simd::two_values<Batch>(b.i.data() + k)) {
       pair_normals<Batch, !kPartnerTorque, true>(p, b, k);
     } else {
       pair_normals<Batch, !kPartnerTorque>(p, b, k);
@@ -403,7 +361,7 @@ template <bool kUniformMass, bool kPartnerTorque>
   for (; k < count; ++k) pair_normals<double, !kPartnerTorque>(p, b, k);
   k = 0;
   for (; k + simd::kWidth <= count; k += simd::kWidth) {
-    if (two_owners<Batch>(b.i.data() + k)) {
+    if (simd::two_values<Batch>(b.i.data() + k)) {
       pair_contacts<Batch, kUniformMass, kPartnerTorque, true>(p, nl, b, k, c, dt,
                                                                uniform_inv_mass);
     } else {
