@@ -6,7 +6,6 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
-#include <type_traits>
 #include <utility>
 
 #include "src/util/parallel.hpp"
@@ -41,14 +40,13 @@ namespace {
 constexpr std::size_t kCellsPerChunk = 512;
 constexpr std::size_t kParticlesPerChunk = 1 << 15;
 
-// An exclusive prefix sum of count(i) over [0, n) in parallel: totals per fixed chunk of
-// particles, summed in order, then each chunk again, calling emit(i, sum before i) for every
-// i, also where count(i) is 0 (count(i) is read before emit, which may overwrite what count
-// reads). The same result for any thread count. Returns the total.
-constexpr auto kNoEmit = [](std::size_t, std::uint32_t) {};
-template <class Count, class Emit = decltype(kNoEmit)>
-std::size_t chunked_scan(std::size_t n, std::vector<std::uint32_t>& totals, const Count& count,
-                         const Emit& emit = kNoEmit) {
+// An exclusive prefix sum of count(i) over [0, n) in parallel, in two phases, so that a
+// caller can size its output in between: chunk_totals() sums count over fixed chunks of
+// particles and leaves in `totals` each chunk's start (returns the total); emit_scan() then
+// calls emit(i, sum before i) for every i, also where count(i) is 0 (count(i) is read before
+// emit, which may overwrite what count reads). The same result for any thread count.
+template <class Count>
+std::size_t chunk_totals(std::size_t n, std::vector<std::uint32_t>& totals, const Count& count) {
   const std::size_t chunks = (n + kParticlesPerChunk - 1) / kParticlesPerChunk;
   totals.assign(chunks + 1, 0);
   parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const auto& r) {
@@ -60,20 +58,23 @@ std::size_t chunked_scan(std::size_t n, std::vector<std::uint32_t>& totals, cons
     }
   });
   for (std::size_t ch = 0; ch < chunks; ++ch) totals[ch + 1] += totals[ch];
-  if constexpr (!std::is_same_v<Emit, decltype(kNoEmit)>) {
-    parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const auto& r) {
-      for (std::size_t ch = r.begin(); ch != r.end(); ++ch) {
-        const std::size_t e = std::min(n, (ch + 1) * kParticlesPerChunk);
-        std::uint32_t at = totals[ch];
-        for (std::size_t i = ch * kParticlesPerChunk; i < e; ++i) {
-          const std::uint32_t c = count(i);
-          emit(i, at);
-          at += c;
-        }
-      }
-    });
-  }
   return totals[chunks];
+}
+template <class Count, class Emit>
+void emit_scan(std::size_t n, const std::vector<std::uint32_t>& totals, const Count& count,
+               const Emit& emit) {
+  const std::size_t chunks = totals.size() - 1;
+  parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const auto& r) {
+    for (std::size_t ch = r.begin(); ch != r.end(); ++ch) {
+      const std::size_t e = std::min(n, (ch + 1) * kParticlesPerChunk);
+      std::uint32_t at = totals[ch];
+      for (std::size_t i = ch * kParticlesPerChunk; i < e; ++i) {
+        const std::uint32_t c = count(i);
+        emit(i, at);
+        at += c;
+      }
+    }
+  });
 }
 
 // Appends to `partners` the neighbours j > i of particle i found in the given rows, then its
@@ -219,19 +220,18 @@ void build_neighbour_list(const ParticleStore& p, const CellList& cells, const B
   });
   // Exact sizes (memory per particle is a budget): counted first. The active list, then the
   // offsets (each count becomes its start, in place).
-  const std::size_t n_active =
-      chunked_scan(n, scratch.chunk_totals, [&](std::size_t i) { return out.offsets[i] > 0; });
+  const auto owns = [&](std::size_t i) { return out.offsets[i] > 0; };
+  const std::size_t n_active = chunk_totals(n, scratch.chunk_totals, owns);
   out.active.clear();
   if (out.active.capacity() > 2 * n_active) out.active.shrink_to_fit();
   out.active.resize(n_active);
-  chunked_scan(
-      n, scratch.chunk_totals, [&](std::size_t i) { return out.offsets[i] > 0; },
-      [&](std::size_t i, std::uint32_t at) {
-        if (out.offsets[i] > 0) out.active[at] = static_cast<std::uint32_t>(i);
-      });
-  out.offsets[n] = static_cast<std::uint32_t>(chunked_scan(
-      n, scratch.chunk_totals, [&](std::size_t i) { return out.offsets[i]; },
-      [&](std::size_t i, std::uint32_t at) { out.offsets[i] = at; }));
+  emit_scan(n, scratch.chunk_totals, owns, [&](std::size_t i, std::uint32_t at) {
+    if (out.offsets[i] > 0) out.active[at] = static_cast<std::uint32_t>(i);
+  });
+  const auto slot_count = [&](std::size_t i) { return out.offsets[i]; };
+  out.offsets[n] = static_cast<std::uint32_t>(chunk_totals(n, scratch.chunk_totals, slot_count));
+  emit_scan(n, scratch.chunk_totals, slot_count,
+            [&](std::size_t i, std::uint32_t at) { out.offsets[i] = at; });
   const std::size_t slots = out.offsets[n];
   out.partner.resize(slots);
   out.xi_x.resize(slots);
@@ -256,16 +256,14 @@ void build_neighbour_list(const ParticleStore& p, const CellList& cells, const B
         std::atomic_ref<std::uint8_t>(out.has_lower[out.partner[s]])
             .store(1, std::memory_order_relaxed);
   });
-  const std::size_t n_receivers =
-      chunked_scan(n, scratch.chunk_totals, [&](std::size_t i) { return out.has_lower[i]; });
+  const auto receives = [&](std::size_t i) { return out.has_lower[i]; };
+  const std::size_t n_receivers = chunk_totals(n, scratch.chunk_totals, receives);
   out.receivers.clear();
   if (out.receivers.capacity() > 2 * n_receivers) out.receivers.shrink_to_fit();
   out.receivers.resize(n_receivers);
-  chunked_scan(
-      n, scratch.chunk_totals, [&](std::size_t i) { return out.has_lower[i]; },
-      [&](std::size_t i, std::uint32_t at) {
-        if (out.has_lower[i]) out.receivers[at] = static_cast<std::uint32_t>(i);
-      });
+  emit_scan(n, scratch.chunk_totals, receives, [&](std::size_t i, std::uint32_t at) {
+    if (out.has_lower[i]) out.receivers[at] = static_cast<std::uint32_t>(i);
+  });
 
   out.max_span = parallel_reduce(
       tbb::blocked_range<std::uint32_t>(0, n, 4096), std::uint32_t{0},
