@@ -117,18 +117,19 @@ void BM_Sort(benchmark::State& st) {
   const double cell = 2.0 * double(p.radius[0]) + dem.config().skin;
   const CellGrid grid = CellGrid::over_box(dem.config().box, cell);
   CellList cells;
-  std::vector<std::uint64_t> keys(p.size());
+  auto& keys = cells.keys();
   auto compute_keys = [&] {
+    keys.resize(p.size());
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, p.size(), 1 << 14), [&](const auto& r) {
       for (std::size_t i = r.begin(); i != r.end(); ++i)
         keys[i] = grid.key_of(p.x[i], p.y[i], p.z[i]);
     });
   };
   compute_keys();
-  cells.sort(grid, keys);  // first touch outside the timing
+  cells.sort(grid);  // first touch outside the timing
   for (auto _ : st) {
     compute_keys();
-    cells.sort(grid, keys);
+    cells.sort(grid);
     benchmark::ClobberMemory();
   }
   label(st);
@@ -140,12 +141,13 @@ void BM_Sort(benchmark::State& st) {
 void BM_NeighbourBuild(benchmark::State& st) {
   DemSystem dem = make_system(kind_of(st), st.range(0), 0);
   CellList cells;
-  std::vector<std::uint64_t> keys(dem.particles().size());
   const auto& p = dem.particles();
+  auto& keys = cells.keys();
+  keys.resize(p.size());
   const double cell = 2.0 * double(p.radius[0]) + dem.config().skin;
   const CellGrid grid = CellGrid::over_box(dem.config().box, cell);
   for (std::size_t i = 0; i < p.size(); ++i) keys[i] = grid.key_of(p.x[i], p.y[i], p.z[i]);
-  cells.sort(grid, keys);  // already sorted by the system: identity order
+  cells.sort(grid);  // already sorted by the system: identity order
   NeighbourList out, empty;
   NeighbourBuildScratch scratch;
   const std::vector<std::uint32_t> none;

@@ -22,6 +22,7 @@ struct BenchDemOptions {
   std::uint64_t steps = 100;
   int threads = 0;
   double skin_diameters = -1.0;
+  double outer_skin_diameters = -1.0;
   std::string export_lammps;
 };
 
@@ -30,6 +31,7 @@ void run_bench_dem(const BenchDemOptions& o) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   Workload w = make_workload(parse_workload(o.workload), o.particles);
   if (o.skin_diameters >= 0.0) w.config.skin = o.skin_diameters * kPaperDiameter;
+  if (o.outer_skin_diameters >= 0.0) w.config.outer_skin = o.outer_skin_diameters * kPaperDiameter;
   if (!o.export_lammps.empty()) {
     write_lammps_data(o.export_lammps, w.particles, w.config.box,
                       fmt::format("workload {}, {} particles", o.workload, w.particles.size()));
@@ -76,7 +78,9 @@ void run_bench_dem(const BenchDemOptions& o) {
   field("contacts", fmt::format("{}", dem.pair_contacts()));
   field("neighbour_slots", fmt::format("{}", dem.neighbours().slots()));
   field("rebuilds", fmt::format("{}", dem.rebuilds()));
+  field("refilters", fmt::format("{}", dem.refilters()));
   field("skin", fmt::format("{:.6g}", dem.config().skin));
+  field("outer_skin", fmt::format("{:.6g}", dem.config().outer_skin));
   field("dt", fmt::format("{:.6g}", dem.config().dt));
   field("state_hash", fmt::format("\"{:016x}\"", state_hash(dem.particles())));
   fmt::print("{}}}\n", json);
@@ -94,6 +98,8 @@ void add_bench_dem_command(CLI::App& bench) {
   cmd->add_option("--threads", o->threads, "worker threads (default: all cores)");
   cmd->add_option("--skin", o->skin_diameters,
                   "neighbour skin in particle diameters (default: the workload's)");
+  cmd->add_option("--outer-skin", o->outer_skin_diameters,
+                  "candidate-list skin in particle diameters, 0: none (default: the workload's)");
   cmd->add_option("--export-lammps", o->export_lammps,
                   "also write the initial state as a LAMMPS data file");
   cmd->callback([o] { run_bench_dem(*o); });

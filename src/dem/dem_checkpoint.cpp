@@ -3,6 +3,9 @@
 // neighbour list, build and contact buffers) is rebuilt or overwritten before it is read.
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <stdexcept>
+
 #include "src/dem/dem_system.hpp"
 
 namespace pollen {
@@ -26,9 +29,17 @@ void DemSystem::save_state(BinaryWriter& out) const {
   out.value("dem.list.max_clearance", m_list.max_clearance);
   out.value("dem.list.max_span", m_list.max_span);
   out.value("dem.list.uniform_radius", static_cast<std::uint8_t>(m_list.uniform_radius));
+  // The candidates in one array (they are kept per build chunk).
+  std::vector<std::uint32_t> candidates;
+  candidates.reserve(m_candidates.slots());
+  for (const auto& c : m_candidates.chunks) candidates.insert(candidates.end(), c.begin(), c.end());
+  out.vector("dem.candidates.offsets", m_candidates.offsets);
+  out.vector("dem.candidates.partner", candidates);
   out.vector("dem.removed", m_removed);
   out.value("dem.uniform_inv_mass", m_uniform_inv_mass);
   out.value("dem.moved_bound", m_moved_bound);
+  out.value("dem.outer_bound", m_outer_bound);
+  out.value("dem.refilters", m_refilters);
   out.value("dem.force_rebuild", static_cast<std::uint8_t>(m_force_rebuild));
   out.value("dem.steps", m_steps);
   out.value("dem.rebuilds", m_rebuilds);
@@ -54,9 +65,23 @@ void DemSystem::load_state(BinaryReader& in) {
   m_list.max_clearance = in.value<float>("dem.list.max_clearance");
   m_list.max_span = in.value<std::uint32_t>("dem.list.max_span");
   m_list.uniform_radius = in.value<std::uint8_t>("dem.list.uniform_radius") != 0;
+  in.vector("dem.candidates.offsets", m_candidates.offsets);
+  std::vector<std::uint32_t> candidates;
+  in.vector("dem.candidates.partner", candidates);
+  const std::size_t n_cand = m_candidates.particles();
+  if (n_cand > 0 && (n_cand != n || candidates.size() != m_candidates.slots()))
+    throw std::runtime_error("checkpoint: the candidate list does not match the particles");
+  m_candidates.chunks.assign((n_cand + kBuildChunk - 1) / kBuildChunk, {});
+  for (std::size_t c = 0; c < m_candidates.chunks.size(); ++c) {
+    const std::uint32_t from = m_candidates.offsets[c * kBuildChunk];
+    const std::uint32_t to = m_candidates.offsets[std::min(n_cand, (c + 1) * kBuildChunk)];
+    m_candidates.chunks[c].assign(candidates.begin() + from, candidates.begin() + to);
+  }
   in.vector("dem.removed", m_removed);
   m_uniform_inv_mass = in.value<double>("dem.uniform_inv_mass");
   m_moved_bound = in.value<double>("dem.moved_bound");
+  m_outer_bound = in.value<double>("dem.outer_bound");
+  m_refilters = in.value<std::uint64_t>("dem.refilters");
   m_force_rebuild = in.value<std::uint8_t>("dem.force_rebuild") != 0;
   m_steps = in.value<std::uint64_t>("dem.steps");
   m_rebuilds = in.value<std::uint64_t>("dem.rebuilds");

@@ -33,7 +33,30 @@ void DemSystem::remove(const std::vector<std::uint8_t>& mask) {
 }
 
 void DemSystem::prepare_neighbours() {
-  if (m_force_rebuild || m_moved_bound > 0.5 * m_config.skin) rebuild();
+  if (m_force_rebuild) {
+    rebuild();
+  } else if (list_expired()) {
+    if (candidates_valid()) {
+      refilter();
+    } else {
+      rebuild();
+    }
+  }
+}
+
+void DemSystem::refilter() {
+  // Forces are zeroed as at a re-sort: the contact pass writes only particles with partners,
+  // and those of the old list may have none now.
+  for (auto* c : {&m_p.fx, &m_p.fy, &m_p.fz, &m_p.tx, &m_p.ty, &m_p.tz}) {
+    parallel_for(tbb::blocked_range<std::size_t>(0, c->size(), 1 << 14), [&](const auto& r) {
+      std::fill(c->begin() + r.begin(), c->begin() + r.end(), 0.0);
+    });
+  }
+  std::swap(m_old_list, m_list);
+  filter_neighbour_list(m_p, m_config.box, m_config.skin, m_candidates, m_old_list, {}, m_list,
+                        m_build_scratch);
+  m_moved_bound = 0.0;
+  ++m_refilters;
 }
 
 void DemSystem::compute_forces() {
@@ -54,6 +77,7 @@ void DemSystem::advance() {
 void DemSystem::finish_step(double v_max) {
   if (!std::isfinite(v_max)) throw_non_finite();
   m_moved_bound += v_max * m_config.dt;
+  m_outer_bound += v_max * m_config.dt;
   ++m_steps;
 }
 
@@ -96,18 +120,20 @@ void DemSystem::rebuild() {
         return std::pair<float, float>{std::min(a.first, b.first), std::max(a.second, b.second)};
       });
   m_uniform_inv_mass = (n_old > 0 && inv_m_min == inv_m_max) ? double(inv_m_min) : 0.0;
+  const double search_skin = uses_candidates() ? m_config.outer_skin : m_config.skin;
   const CellGrid grid =
-      CellGrid::over_box(m_config.box, std::max(2.0 * r_max + m_config.skin, 1e-12));
+      CellGrid::over_box(m_config.box, std::max(2.0 * r_max + search_skin, 1e-12));
   const bool removing = m_removed.size() == n_old;
 
-  m_keys.resize(n_old);
+  auto& keys = m_cells.keys();
+  keys.resize(n_old);
   parallel_for(tbb::blocked_range<std::size_t>(0, n_old, 1 << 14), [&](const auto& r) {
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
-      m_keys[i] =
+      keys[i] =
           removing && m_removed[i] ? grid.cell_count() : grid.key_of(m_p.x[i], m_p.y[i], m_p.z[i]);
     }
   });
-  m_cells.sort(grid, m_keys);
+  m_cells.sort(grid);
   const auto& order = m_cells.order();
   const std::size_t n = m_cells.live_count();
 
@@ -152,10 +178,18 @@ void DemSystem::rebuild() {
   }
 
   std::swap(m_old_list, m_list);
-  build_neighbour_list(m_p, m_cells, m_config.box, m_config.skin, m_old_list, order, m_new_of_old,
-                       m_list, m_build_scratch);
+  if (uses_candidates()) {
+    build_candidates(m_p, m_cells, m_config.box, m_config.outer_skin, m_candidates,
+                     m_build_scratch);
+    filter_neighbour_list(m_p, m_config.box, m_config.skin, m_candidates, m_old_list, m_new_of_old,
+                          m_list, m_build_scratch);
+  } else {
+    build_neighbour_list(m_p, m_cells, m_config.box, m_config.skin, m_old_list, order, m_new_of_old,
+                         m_list, m_build_scratch);
+  }
   m_removed.clear();
   m_moved_bound = 0.0;
+  m_outer_bound = 0.0;
   m_force_rebuild = false;
   ++m_rebuilds;
 }
@@ -188,7 +222,7 @@ DemSystem::ContactStatistics DemSystem::contact_statistics() const {
 
 std::size_t DemSystem::bytes() const {
   return m_p.bytes() + m_cells.bytes() + m_list.bytes() + m_old_list.bytes() +
-         m_keys.capacity() * 8 + m_new_of_old.capacity() * 4 + m_permute_tmp.capacity() * 8 +
+         m_candidates.bytes() + m_new_of_old.capacity() * 4 + m_permute_tmp.capacity() * 8 +
          m_contact_scratch.bytes();
 }
 

@@ -1,7 +1,9 @@
 #pragma once
 // The DEM time step, one named call per stage:
 //   prepare_neighbours()  re-sort particles by cell and rebuild the neighbour list when some
-//                         particle may have moved half the skin since the last build
+//                         particle may have moved half the skin since the last build (or,
+//                         with an outer skin, rebuild it from the candidate list while that
+//                         is still valid: a two-level Verlet list)
 //   compute_forces()      contact forces and torques (particles and walls)
 //   integrate()           leapfrog kick and drift under contacts + gravity + frame force
 #include <cstdint>
@@ -24,6 +26,11 @@ struct DemConfig {
   Vec3<double> gravity{0.0, 0.0, -9.8};            // [m/s^2]
   Vec3<double> frame_acceleration{0.0, 0.0, 0.0};  // of the box [m/s^2]; body force -m a
   double skin = 17.5e-6;                           // neighbour-list skin [m]
+  // Skin of the candidate list [m]; 0 (or not above `skin`): none. Where re-sorts are most of
+  // the step (a dilute suspension), the list is rebuilt from the candidates within this skin
+  // until some particle may have moved (outer_skin - skin) / 2 since they were found, without
+  // re-sorting the particles or searching the cells.
+  double outer_skin = 0.0;
   BoxWalls box;
 };
 
@@ -40,7 +47,7 @@ class DemSystem {
   /// its force is complete (the same bits as the two stages, fewer trips to memory).
   void advance();
   /// Whether the next prepare_neighbours() re-sorts (so a removal then costs nothing extra).
-  bool rebuild_due() const { return m_force_rebuild || m_moved_bound > 0.5 * m_config.skin; }
+  bool rebuild_due() const { return m_force_rebuild || (list_expired() && !candidates_valid()); }
   void compute_forces();
   void integrate();
 
@@ -66,6 +73,8 @@ class DemSystem {
   std::uint64_t steps() const { return m_steps; }
   double time() const { return static_cast<double>(m_steps) * m_config.dt; }
   std::uint64_t rebuilds() const { return m_rebuilds; }
+  /// Neighbour lists rebuilt from the candidate list (no re-sort).
+  std::uint64_t refilters() const { return m_refilters; }
 
   /// Re-sorts by cell and rebuilds the neighbour list now (normally left to
   /// prepare_neighbours()).
@@ -91,23 +100,32 @@ class DemSystem {
  private:
   [[noreturn]] void throw_non_finite() const;
   void finish_step(double v_max);
+  bool list_expired() const { return m_moved_bound > 0.5 * m_config.skin; }
+  bool uses_candidates() const { return m_config.outer_skin > m_config.skin; }
+  /// Whether the candidate list holds every pair within the skin now (DemConfig::outer_skin).
+  bool candidates_valid() const {
+    return uses_candidates() && m_outer_bound <= 0.5 * (m_config.outer_skin - m_config.skin);
+  }
+  void refilter();
 
   DemConfig m_config;
   LinearSpringDashpot::Coefficients m_law;
   ParticleStore m_p;
   CellList m_cells;
   NeighbourList m_list, m_old_list;
+  CandidateList m_candidates;  // with DemConfig::outer_skin
   NeighbourBuildScratch m_build_scratch;
   ContactScratch m_contact_scratch;
-  std::vector<std::uint64_t> m_keys;
   std::vector<std::uint32_t> m_new_of_old;
   std::vector<std::uint8_t> m_removed;
   Column<double> m_permute_tmp;
   double m_uniform_inv_mass = 0.0;  // > 0: every particle has this 1/m [1/kg]
   double m_moved_bound = 0.0;       // bound on any particle's displacement since the last build [m]
+  double m_outer_bound = 0.0;       // the same since the candidates were found [m]
   bool m_force_rebuild = true;
   std::uint64_t m_steps = 0;
   std::uint64_t m_rebuilds = 0;
+  std::uint64_t m_refilters = 0;
 };
 
 }  // namespace pollen

@@ -18,6 +18,12 @@ std::size_t NeighbourList::bytes() const {
          (active.capacity() + receivers.capacity() + clearance.capacity()) * 4;
 }
 
+std::size_t CandidateList::bytes() const {
+  std::size_t b = offsets.capacity() * 4;
+  for (const auto& c : chunks) b += c.capacity() * 4;
+  return b;
+}
+
 std::size_t NeighbourList::find(std::uint32_t i, std::uint32_t j, double& sign) const {
   const auto n = static_cast<std::uint32_t>(particles());
   sign = 1.0;
@@ -37,7 +43,6 @@ void NeighbourList::clear_history() {
 }
 
 namespace {
-constexpr std::size_t kCellsPerChunk = 512;
 constexpr std::size_t kParticlesPerChunk = 1 << 15;
 
 // An exclusive prefix sum of count(i) over [0, n) in parallel, in two phases, so that a
@@ -77,32 +82,73 @@ void emit_scan(std::size_t n, const std::vector<std::uint32_t>& totals, const Co
   });
 }
 
-// Appends to `partners` the neighbours j > i of particle i found in the given rows, then its
-// walls.
+// Makes v at least `size` long. The capacity grows by a quarter beyond that, not doubling as
+// std::vector's own growth does: these buffers live between builds, and memory per particle
+// is a budget.
+inline void grow_to(std::vector<std::uint32_t>& v, std::size_t size) {
+  if (v.size() >= size) return;
+  if (v.capacity() < size) v.reserve(size + size / 4);
+  v.resize(size);
+}
+
+// Candidates of one particle: the indices of its neighbour rows, flat, so that the distance
+// test is one loop without a branch per row or per hit (in a dilute suspension a row holds 0,
+// 1 or 2 particles, and the branches of nested loops mispredicted about once per row).
+// A row of at most kRun particles is written as kRun consecutive indices in one go (of which
+// its length counts); longer rows (a bed) take a loop.
+constexpr std::uint32_t kRun = 8;
+struct Candidates {
+  std::vector<std::uint32_t> j;
+  std::size_t count = 0;
+  /// Room for `total` indices (plus the overhang of a run).
+  void reserve(std::size_t total) {
+    if (j.size() < total + kRun) j.resize(2 * (total + kRun));
+  }
+  void append(std::uint32_t begin, std::uint32_t end) {
+    std::uint32_t* out = j.data() + count;
+    const std::uint32_t len = end - begin;
+    if (len <= kRun) {
+      for (std::uint32_t t = 0; t < kRun; ++t) out[t] = begin + t;  // one vector store
+    } else {
+      for (std::uint32_t t = 0; t < len; ++t) out[t] = begin + t;
+    }
+    count += len;
+  }
+};
+
+// Partners of particle i in its cell's upper rows (`rows[0]` holds its own cell, where only
+// j > i count), then its walls, appended to `partners` at `at` (room is reserved by the
+// caller); returns the new end.
 // Walls are looked for only in the grid's outermost cells: a cell is at least 2 r_max + skin
 // wide, so a particle of any inner cell is farther than r + skin from every wall.
-void find_partners(const ParticleStore& p, std::uint32_t i, const CellList::RowCursor::Range* rows,
-                   unsigned row_count, bool near_walls, const BoxWalls& walls, double skin,
-                   std::vector<std::uint32_t>& partners, std::uint32_t n) {
+std::size_t find_partners(const ParticleStore& p, std::uint32_t i,
+                          const CellList::RowCursor::Range* rows, unsigned row_count,
+                          bool near_walls, const BoxWalls& walls, double skin, Candidates& cand,
+                          std::uint32_t* partners, std::size_t at, std::uint32_t n) {
+  cand.count = 0;
+  cand.append(i + 1, rows[0].end);
+  for (unsigned r = 1; r < row_count; ++r) cand.append(rows[r].begin, rows[r].end);
   const double xi = p.x[i], yi = p.y[i], zi = p.z[i];
   const double r_i = p.radius[i], reach_i = r_i + skin;
-  for (unsigned r = 0; r < row_count; ++r) {
-    for (std::uint32_t j = rows[r].begin; j < rows[r].end; ++j) {
-      const double dx = xi - p.x[j], dy = yi - p.y[j], dz = zi - p.z[j];
-      // (r_i + r_j) + skin: the same bits whichever particle is the owner.
-      const double reach = (r_i + double(p.radius[j])) + skin;
-      if (dx * dx + dy * dy + dz * dz < reach * reach && j > i) partners.push_back(j);
-    }
+  const std::uint32_t* js = cand.j.data();
+  for (std::size_t q = 0; q < cand.count; ++q) {
+    const std::uint32_t j = js[q];
+    const double dx = xi - p.x[j], dy = yi - p.y[j], dz = zi - p.z[j];
+    // (r_i + r_j) + skin: the same bits whichever particle is the owner.
+    const double reach = (r_i + double(p.radius[j])) + skin;
+    partners[at] = j;  // written always, kept where close
+    at += dx * dx + dy * dy + dz * dz < reach * reach;
   }
-  if (!near_walls) return;
+  if (!near_walls) return at;
   const double pos[3] = {xi, yi, zi};
   for (unsigned w = 0; w < BoxWalls::kCount; ++w) {
     // Over an outlet the wall is missing; near its rim it is kept (the particle may move onto
     // the wall within the skin before the next build).
     if (walls.gap(w, pos[BoxWalls::axis(w)]) < reach_i &&
         (walls.openings.empty() || !walls.open_at(w, pos, skin)))
-      partners.push_back(n + w);
+      partners[at++] = n + w;
   }
+  return at;
 }
 // Each old pair with history moves to the list of its new lower index, negated if the order
 // of the two flipped. Pairs are unique, so every new slot is written at most once.
@@ -110,10 +156,13 @@ void carry_history(const NeighbourList& old, const std::vector<std::uint32_t>& n
                    NeighbourList& out) {
   const auto n = static_cast<std::uint32_t>(out.particles());
   const auto n_old = static_cast<std::uint32_t>(old.particles());
-  if (n_old == 0 || new_of_old.empty()) return;
+  if (n_old == 0) return;
+  // Empty: the order has not changed.
+  const bool same_order = new_of_old.empty();
+  const auto new_index = [&](std::uint32_t o) { return same_order ? o : new_of_old[o]; };
   parallel_for(tbb::blocked_range<std::uint32_t>(0, n_old, 4096), [&](const auto& r) {
     for (std::uint32_t o = r.begin(); o != r.end(); ++o) {
-      const std::uint32_t a = new_of_old[o];
+      const std::uint32_t a = new_index(o);
       if (a == kRemoved) continue;
       for (std::uint32_t t = old.offsets[o]; t < old.offsets[o + 1]; ++t) {
         if (old.xi_x[t] == 0.0f && old.xi_y[t] == 0.0f && old.xi_z[t] == 0.0f) continue;
@@ -121,7 +170,7 @@ void carry_history(const NeighbourList& old, const std::vector<std::uint32_t>& n
         std::uint32_t owner = a, q;
         float sign = 1.0f;
         if (q_old < n_old) {
-          q = new_of_old[q_old];
+          q = new_index(q_old);
           if (q == kRemoved) continue;
           if (q < a) {
             owner = q;
@@ -187,65 +236,135 @@ void set_clearance(const ParticleStore& p, const BoxWalls& walls, NeighbourList&
 }
 }  // namespace
 
-void build_neighbour_list(const ParticleStore& p, const CellList& cells, const BoxWalls& walls,
-                          double skin, const NeighbourList& old,
-                          const std::vector<std::uint32_t>& old_of_new,
-                          const std::vector<std::uint32_t>& new_of_old, NeighbourList& out,
-                          NeighbourBuildScratch& scratch) {
+// Pass 1 of a cell search: the partners of each chunk of particles in
+// scratch.chunk_partners, each particle's count in counts[i]; the rows once per cell.
+void search_cells(const ParticleStore& p, const CellList& cells, const BoxWalls& walls, double skin,
+                  std::vector<std::uint32_t>& counts, std::vector<PartnerChunk>& chunk_partners) {
   const auto n = static_cast<std::uint32_t>(cells.live_count());
-  const std::size_t n_cells = cells.occupied_cells();
-  const std::size_t chunks = (n_cells + kCellsPerChunk - 1) / kCellsPerChunk;
-  scratch.chunk_partners.resize(chunks);
-  out.offsets.resize(std::size_t{n} + 1);  // each written below: pass 1 (counts), the scan
-  out.has_lower.resize(n);
-
-  // Pass 1: partners per chunk of cells (each chunk's particles are contiguous).
+  const std::size_t chunks = (std::size_t{n} + kBuildChunk - 1) / kBuildChunk;
+  chunk_partners.resize(chunks);
+  counts.resize(std::size_t{n} + 1);  // each written below, then scanned in place
   parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const auto& r) {
     std::array<CellList::RowCursor::Range, 9> rows;
+    Candidates cand;
     for (std::size_t ch = r.begin(); ch != r.end(); ++ch) {
-      auto& partners = scratch.chunk_partners[ch];
-      partners.clear();
-      const std::size_t c_end = std::min(n_cells, (ch + 1) * kCellsPerChunk);
-      CellList::RowCursor cursor(cells, ch * kCellsPerChunk);
-      for (std::size_t c = ch * kCellsPerChunk; c < c_end; ++c) {
-        const unsigned row_count = cursor.rows(c, rows, /*upper_only=*/true);
-        const bool near_walls = cursor.last_on_grid_face();
-        for (std::uint32_t i = cells.cell_begin(c); i < cells.cell_end(c); ++i) {
-          const std::size_t before = partners.size();
-          find_partners(p, i, rows.data(), row_count, near_walls, walls, skin, partners, n);
-          out.offsets[i] = static_cast<std::uint32_t>(partners.size() - before);  // the count
+      auto& partners = chunk_partners[ch];
+      std::size_t at = 0;
+      const auto i_begin = static_cast<std::uint32_t>(ch * kBuildChunk);
+      const auto i_end =
+          static_cast<std::uint32_t>(std::min<std::size_t>(n, i_begin + kBuildChunk));
+      CellList::RowCursor cursor(cells, i_begin);
+      unsigned row_count = 0;
+      bool near_walls = false;
+      std::size_t most = 0;  // partners a particle of the current cell can have
+      for (std::uint32_t i = i_begin; i < i_end; ++i) {
+        if (i == i_begin || cells.key(i) != cells.key(i - 1)) {
+          row_count = cursor.rows(i, rows, /*upper_only=*/true);
+          near_walls = cursor.last_on_grid_face();
+          most = BoxWalls::kCount;
+          for (unsigned q = 0; q < row_count; ++q) most += rows[q].end - rows[q].begin;
+          cand.reserve(most);
         }
+        grow_to(partners, at + most);
+        const std::size_t before = at;
+        at = find_partners(p, i, rows.data(), row_count, near_walls, walls, skin, cand,
+                           partners.data(), at, n);
+        counts[i] = static_cast<std::uint32_t>(at - before);
       }
+      partners.resize(at);
     }
   });
-  // Exact sizes (memory per particle is a budget): counted first. The active list, then the
-  // offsets (each count becomes its start, in place).
-  const auto owns = [&](std::size_t i) { return out.offsets[i] > 0; };
+}
+
+// Pass 1 from candidates: those within `skin`, the same test as find_partners.
+void search_candidates(const ParticleStore& p, const BoxWalls& walls, double skin,
+                       const CandidateList& cand, std::vector<std::uint32_t>& counts,
+                       NeighbourBuildScratch& scratch) {
+  const auto n = static_cast<std::uint32_t>(p.size());
+  const std::size_t chunks = (std::size_t{n} + kBuildChunk - 1) / kBuildChunk;
+  scratch.chunk_partners.resize(chunks);
+  counts.resize(std::size_t{n} + 1);
+  parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const auto& r) {
+    for (std::size_t ch = r.begin(); ch != r.end(); ++ch) {
+      const auto i_begin = static_cast<std::uint32_t>(ch * kBuildChunk);
+      const auto i_end =
+          static_cast<std::uint32_t>(std::min<std::size_t>(n, i_begin + kBuildChunk));
+      const std::uint32_t base = cand.offsets[i_begin];
+      const std::uint32_t* from = cand.chunks[ch].data() - base;  // indexed by slot
+      auto& partners = scratch.chunk_partners[ch];
+      std::size_t at = 0;
+      for (std::uint32_t i = i_begin; i < i_end; ++i) {
+        // Room for all of i's candidates; grown as needed, since few are kept (a buffer for
+        // all of a chunk's would hold the candidates twice over).
+        const std::size_t most = cand.offsets[i + 1] - cand.offsets[i];
+        grow_to(partners, at + most);
+        const std::size_t before = at;
+        const double pos[3] = {p.x[i], p.y[i], p.z[i]};
+        const double r_i = p.radius[i], reach_i = r_i + skin;
+        for (std::uint32_t s = cand.offsets[i]; s < cand.offsets[i + 1]; ++s) {
+          const std::uint32_t j = from[s];
+          bool keep;
+          if (j < n) {
+            const double dx = pos[0] - p.x[j], dy = pos[1] - p.y[j], dz = pos[2] - p.z[j];
+            const double reach = (r_i + double(p.radius[j])) + skin;
+            keep = dx * dx + dy * dy + dz * dz < reach * reach;
+          } else {
+            const unsigned w = j - n;
+            keep = walls.gap(w, pos[BoxWalls::axis(w)]) < reach_i &&
+                   (walls.openings.empty() || !walls.open_at(w, pos, skin));
+          }
+          partners[at] = j;  // written always, kept where close
+          at += keep;
+        }
+        counts[i] = static_cast<std::uint32_t>(at - before);
+      }
+      partners.resize(at);
+    }
+  });
+}
+
+// The counts become offsets, in place (exact sizes: memory per particle is a budget).
+void scan_counts(std::size_t n, std::vector<std::uint32_t>& offsets,
+                 NeighbourBuildScratch& scratch) {
+  const auto slot_count = [&](std::size_t i) { return offsets[i]; };
+  offsets[n] = static_cast<std::uint32_t>(chunk_totals(n, scratch.chunk_totals, slot_count));
+  emit_scan(n, scratch.chunk_totals, slot_count,
+            [&](std::size_t i, std::uint32_t at) { offsets[i] = at; });
+}
+
+// Pass 2: the counts become offsets and the chunks' partners are copied into place.
+void gather_partners(std::size_t n, std::vector<std::uint32_t>& offsets,
+                     std::vector<std::uint32_t>& partner, NeighbourBuildScratch& scratch) {
+  scan_counts(n, offsets, scratch);
+  partner.resize(offsets[n]);
+  parallel_for(
+      tbb::blocked_range<std::size_t>(0, scratch.chunk_partners.size(), 1), [&](const auto& r) {
+        for (std::size_t ch = r.begin(); ch != r.end(); ++ch) {
+          const auto& partners = scratch.chunk_partners[ch];
+          if (partners.empty()) continue;
+          std::copy(partners.begin(), partners.end(), partner.begin() + offsets[ch * kBuildChunk]);
+        }
+      });
+}
+
+// Everything else of the list once offsets and partners are in place: the active and receiver
+// lists, the largest span, the history (zero, then carried over) and the clearances.
+void finish_list(const ParticleStore& p, const BoxWalls& walls, const NeighbourList& old,
+                 const std::vector<std::uint32_t>& new_of_old, NeighbourList& out,
+                 NeighbourBuildScratch& scratch) {
+  const auto n = static_cast<std::uint32_t>(out.particles());
+  const std::size_t slots = out.offsets[n];
+  out.xi_x.resize(slots);
+  out.xi_y.resize(slots);
+  out.xi_z.resize(slots);
+  out.has_lower.resize(n);
+  const auto owns = [&](std::size_t i) { return out.offsets[i + 1] > out.offsets[i]; };
   const std::size_t n_active = chunk_totals(n, scratch.chunk_totals, owns);
   out.active.clear();
   if (out.active.capacity() > 2 * n_active) out.active.shrink_to_fit();
   out.active.resize(n_active);
   emit_scan(n, scratch.chunk_totals, owns, [&](std::size_t i, std::uint32_t at) {
-    if (out.offsets[i] > 0) out.active[at] = static_cast<std::uint32_t>(i);
-  });
-  const auto slot_count = [&](std::size_t i) { return out.offsets[i]; };
-  out.offsets[n] = static_cast<std::uint32_t>(chunk_totals(n, scratch.chunk_totals, slot_count));
-  emit_scan(n, scratch.chunk_totals, slot_count,
-            [&](std::size_t i, std::uint32_t at) { out.offsets[i] = at; });
-  const std::size_t slots = out.offsets[n];
-  out.partner.resize(slots);
-  out.xi_x.resize(slots);
-  out.xi_y.resize(slots);
-  out.xi_z.resize(slots);
-
-  // Pass 2: copy partners into place (the history follows at the end, carry_history).
-  parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const auto& r) {
-    for (std::size_t ch = r.begin(); ch != r.end(); ++ch) {
-      const auto& partners = scratch.chunk_partners[ch];
-      if (partners.empty()) continue;
-      const std::uint32_t first = cells.cell_begin(ch * kCellsPerChunk);
-      std::copy(partners.begin(), partners.end(), out.partner.begin() + out.offsets[first]);
-    }
+    if (out.offsets[i + 1] > out.offsets[i]) out.active[at] = static_cast<std::uint32_t>(i);
   });
   // Receivers: every partner of some lower list. Several lists may flag the same particle;
   // relaxed atomic stores of the same value 1, so the result does not depend on the order.
@@ -279,7 +398,6 @@ void build_neighbour_list(const ParticleStore& p, const CellList& cells, const B
         return span;
       },
       [](std::uint32_t a, std::uint32_t b) { return std::max(a, b); });
-  (void)old_of_new;  // the carry-over walks the old list and needs only new_of_old
   const auto [r_min, r_max] = parallel_reduce(
       tbb::blocked_range<std::uint32_t>(0, n, 1 << 14),
       std::pair<float, float>{std::numeric_limits<float>::max(), 0.0f},
@@ -296,6 +414,33 @@ void build_neighbour_list(const ParticleStore& p, const CellList& cells, const B
   out.uniform_radius = n > 0 && r_min == r_max;
   carry_history(old, new_of_old, out);
   set_clearance(p, walls, out);
+}
+
+void build_neighbour_list(const ParticleStore& p, const CellList& cells, const BoxWalls& walls,
+                          double skin, const NeighbourList& old,
+                          const std::vector<std::uint32_t>& old_of_new,
+                          const std::vector<std::uint32_t>& new_of_old, NeighbourList& out,
+                          NeighbourBuildScratch& scratch) {
+  (void)old_of_new;  // the carry-over walks the old list and needs only new_of_old
+  const std::size_t n = cells.live_count();
+  search_cells(p, cells, walls, skin, out.offsets, scratch.chunk_partners);
+  gather_partners(n, out.offsets, out.partner, scratch);
+  finish_list(p, walls, old, new_of_old, out, scratch);
+}
+
+void build_candidates(const ParticleStore& p, const CellList& cells, const BoxWalls& walls,
+                      double skin, CandidateList& out, NeighbourBuildScratch& scratch) {
+  search_cells(p, cells, walls, skin, out.offsets, out.chunks);
+  scan_counts(cells.live_count(), out.offsets, scratch);
+}
+
+void filter_neighbour_list(const ParticleStore& p, const BoxWalls& walls, double skin,
+                           const CandidateList& candidates, const NeighbourList& old,
+                           const std::vector<std::uint32_t>& new_of_old, NeighbourList& out,
+                           NeighbourBuildScratch& scratch) {
+  search_candidates(p, walls, skin, candidates, out.offsets, scratch);
+  gather_partners(p.size(), out.offsets, out.partner, scratch);
+  finish_list(p, walls, old, new_of_old, out, scratch);
 }
 
 }  // namespace pollen

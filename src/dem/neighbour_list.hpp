@@ -52,11 +52,33 @@ struct NeighbourList {
   void clear_history();
 };
 
+// Partners found by one task of a list build. One line each: neighbouring chunks are filled by
+// different threads (push_back writes the vector's end pointer per partner), which must not
+// share a cache line.
+struct alignas(64) PartnerChunk : std::vector<std::uint32_t> {};
+
+/// Particles per task of a list build (a cell search or a candidate filter: the same chunks).
+inline constexpr std::size_t kBuildChunk = 1024;
+
+/// Candidate partners of every particle within a larger skin (the outer list of a two-level
+/// Verlet list), in the order of NeighbourList::partner, without history. While no particle may
+/// have moved more than (outer skin - skin) / 2 since it was built, it holds every pair closer
+/// than r_i + r_j + skin, so the neighbour list can be rebuilt from it (filter_neighbour_list)
+/// without re-sorting the particles or searching the cells.
+///
+/// The candidates stay in the buffers of the search that found them, one per chunk of
+/// kBuildChunk particles (copying them into one array would hold them twice: memory per
+/// particle is a budget).
+struct CandidateList {
+  std::vector<std::uint32_t> offsets;  // size n + 1: particle i's are slots [offsets[i], ...)
+  std::vector<PartnerChunk> chunks;    // chunk c: the slots from offsets[c * kBuildChunk]
+  std::size_t particles() const { return offsets.empty() ? 0 : offsets.size() - 1; }
+  std::size_t slots() const { return offsets.empty() ? 0 : offsets.back(); }
+  std::size_t bytes() const;
+};
+
 struct NeighbourBuildScratch {
-  // One line each: neighbouring chunks are filled by different threads (push_back writes the
-  // vector's end pointer per partner), which must not share a cache line.
-  struct alignas(64) Partners : std::vector<std::uint32_t> {};
-  std::vector<Partners> chunk_partners;
+  std::vector<PartnerChunk> chunk_partners;
   std::vector<std::uint32_t> chunk_totals;  // per chunk of particles, then summed
 };
 
@@ -70,5 +92,18 @@ void build_neighbour_list(const ParticleStore& p, const CellList& cells, const B
                           const std::vector<std::uint32_t>& old_of_new,
                           const std::vector<std::uint32_t>& new_of_old, NeighbourList& out,
                           NeighbourBuildScratch& scratch);
+
+/// The pairs of the cell-sorted particles closer than r_i + r_j + `skin` (walls: r + skin),
+/// as candidates for filter_neighbour_list.
+void build_candidates(const ParticleStore& p, const CellList& cells, const BoxWalls& walls,
+                      double skin, CandidateList& out, NeighbourBuildScratch& scratch);
+
+/// Builds `out` from the candidates within `skin`, exactly the list build_neighbour_list would
+/// give for the same particle order. The history carries over from `old` as there;
+/// `new_of_old` empty says that the particle order has not changed since `old` was built.
+void filter_neighbour_list(const ParticleStore& p, const BoxWalls& walls, double skin,
+                           const CandidateList& candidates, const NeighbourList& old,
+                           const std::vector<std::uint32_t>& new_of_old, NeighbourList& out,
+                           NeighbourBuildScratch& scratch);
 
 }  // namespace pollen

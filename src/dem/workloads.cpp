@@ -64,7 +64,11 @@ Workload make_suspension(std::size_t n, std::uint64_t seed) {
   const double side = per_side * spacing;
   w.config.box.lo = {0.0, 0.0, 0.0};
   w.config.box.hi = {side, side, side};
-  w.config.skin = 1.0 * d;            // measured best for this workload (bench/README.md)
+  w.config.skin = 1.0 * d;  // measured best for this workload (bench/README.md)
+  // Re-sorts are most of this workload's step: the list is rebuilt from candidates within 3 d
+  // twice as often as the particles are re-sorted (4 d is faster still, but its peak memory
+  // at 1e7 particles exceeds 200 bytes per particle; bench/README.md).
+  w.config.outer_skin = 3.0 * d;
   const double jitter = spacing - d;  // a centre anywhere in [r, spacing - r] of its lattice cell
   std::uint32_t id = 0;
   w.particles.x.reserve(std::size_t(per_side) * per_side * per_side);

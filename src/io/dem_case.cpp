@@ -56,6 +56,12 @@ DemCase read_dem_case(CaseFile& f) {
   c.t_end = f.number("time.t_end", std::nullopt, 0.0, 1e6);
   // The skin is a length of the simulated (parcel) geometry: a quarter of its diameter.
   c.config.skin = f.number("dem.skin", 0.25 * d, 0.0, 10.0 * d);
+  // Candidate list (two-level Verlet list, DemConfig::outer_skin): off unless set.
+  c.config.outer_skin = f.number("dem.outer_skin", 0.0, 0.0, 20.0 * d);
+  if (c.config.outer_skin > 0.0 && !(c.config.outer_skin > c.config.skin))
+    f.fail("dem.outer_skin", fmt::format("{:.4g} m must exceed dem.skin ({:.4g} m), or be 0 "
+                                         "for no candidate list",
+                                         c.config.outer_skin, c.config.skin));
   c.max_dt_over_tsuji = f.number("dem.max_dt_over_tsuji", 1.0, 1e-6, 100.0);
   c.dt_tsuji = tsuji_time_step(sphere_mass(d, rho), k.k_n);
   if (c.config.dt > c.max_dt_over_tsuji * c.dt_tsuji) {

@@ -38,56 +38,23 @@ unsigned CellGrid::key_bits() const {
   return static_cast<unsigned>(std::bit_width(cell_count()));
 }
 
-void CellList::sort(const CellGrid& grid, std::vector<std::uint64_t>& keys) {
+void CellList::sort(const CellGrid& grid) {
   m_grid = grid;
-  const std::size_t n = keys.size();
+  const std::size_t n = m_key.size();
   m_order.resize(n);
   std::iota(m_order.begin(), m_order.end(), 0u);
-  radix_sort(keys, m_order, grid.key_bits(), m_scratch);
+  radix_sort(m_key, m_order, grid.key_bits(), m_scratch);
   const std::uint64_t dead = grid.cell_count();
   m_live =
-      static_cast<std::size_t>(std::lower_bound(keys.begin(), keys.end(), dead) - keys.begin());
-
-  // Occupied cells: a cell starts where the key changes. Counted per fixed chunk, then filled,
-  // so the arrays come out the same for any thread count.
-  constexpr std::size_t kChunk = 1 << 14;
-  const std::size_t chunks = (m_live + kChunk - 1) / kChunk;
-  m_chunk_counts.assign(chunks + 1, 0);
-  auto starts_cell = [&](std::size_t i) { return i == 0 || keys[i] != keys[i - 1]; };
-  parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const auto& r) {
-    for (std::size_t c = r.begin(); c != r.end(); ++c) {
-      std::uint32_t count = 0;
-      const std::size_t e = std::min(m_live, (c + 1) * kChunk);
-      for (std::size_t i = c * kChunk; i < e; ++i) count += starts_cell(i);
-      m_chunk_counts[c + 1] = count;
-    }
-  });
-  std::partial_sum(m_chunk_counts.begin(), m_chunk_counts.end(), m_chunk_counts.begin());
-  const std::size_t cells = m_chunk_counts[chunks];
-  m_cells = cells;
-  // Every occupied cell's key is written below: only the sentinels need a value here.
-  m_cell_key.resize(cells + kSentinels);
-  std::fill(m_cell_key.begin() + cells, m_cell_key.end(), ~std::uint64_t{0});
-  m_cell_begin.resize(cells + 1);
-  parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const auto& r) {
-    for (std::size_t c = r.begin(); c != r.end(); ++c) {
-      std::size_t out = m_chunk_counts[c];
-      const std::size_t e = std::min(m_live, (c + 1) * kChunk);
-      for (std::size_t i = c * kChunk; i < e; ++i) {
-        if (starts_cell(i)) {
-          m_cell_key[out] = keys[i];
-          m_cell_begin[out] = static_cast<std::uint32_t>(i);
-          ++out;
-        }
-      }
-    }
-  });
-  m_cell_begin[cells] = static_cast<std::uint32_t>(m_live);
+      static_cast<std::size_t>(std::lower_bound(m_key.begin(), m_key.end(), dead) - m_key.begin());
+  // The removed particles' keys become sentinels too: a row scan must stop at the live end.
+  m_key.resize(n + kSentinels);
+  std::fill(m_key.begin() + static_cast<std::ptrdiff_t>(m_live), m_key.end(), ~std::uint64_t{0});
 }
 
 std::size_t CellList::bytes() const {
-  return m_order.capacity() * 4 + m_cell_key.capacity() * 8 + m_cell_begin.capacity() * 4 +
-         m_scratch.keys_tmp.capacity() * 8 + m_scratch.values_tmp.capacity() * 4;
+  return m_order.capacity() * 4 + m_key.capacity() * 8 + m_scratch.keys_tmp.capacity() * 8 +
+         m_scratch.values_tmp.capacity() * 4;
 }
 
 namespace {
@@ -105,25 +72,40 @@ std::int64_t row_start(const CellGrid& g, std::uint64_t k, std::uint64_t ix, uns
 }
 }  // namespace
 
-CellList::RowCursor::RowCursor(const CellList& cells, std::size_t first_cell) : m_cells(cells) {
-  // One binary search per row at the chunk's first cell; afterwards the cursors only advance.
-  if (first_cell >= cells.occupied_cells()) return;
-  const std::uint64_t k = cells.m_cell_key[first_cell];
+CellList::RowCursor::RowCursor(const CellList& cells, std::size_t first_particle) : m_cells(cells) {
+  // One binary search per row at the run's first particle; afterwards the cursors only advance.
+  if (first_particle >= cells.live_count()) return;
+  const auto keys_end = cells.m_key.begin() + static_cast<std::ptrdiff_t>(cells.m_live);
+  const std::uint64_t k = cells.m_key[first_particle];
   const std::uint64_t ix = k % cells.m_grid.dims[0];
   for (unsigned r = 0; r < 9; ++r) {
     const std::int64_t s = row_start(cells.m_grid, k, ix, r);
     const std::uint64_t start = s > 0 ? static_cast<std::uint64_t>(s) : 0;
-    m_lo[r] =
-        static_cast<std::size_t>(std::lower_bound(cells.m_cell_key.begin(),
-                                                  cells.m_cell_key.begin() + cells.m_cells, start) -
-                                 cells.m_cell_key.begin());
+    m_lo[r] = static_cast<std::size_t>(std::lower_bound(cells.m_key.begin(), keys_end, start) -
+                                       cells.m_key.begin());
   }
 }
 
-unsigned CellList::RowCursor::rows(std::size_t c, std::array<Range, 9>& out, bool upper_only) {
+namespace {
+// Index of the first key at or after `at` that is not below `bound` (keys ascend; the
+// sentinels stop the scan). Between neighbouring cells a cursor mostly moves by 0 to 2: the
+// count of keys below the bound among the next four is four independent loads (stepping one
+// key at a time made each load wait for the one before), and the loop takes the rare long
+// moves.
+inline std::size_t skip_below(const std::uint64_t* keys, std::size_t at, std::uint64_t bound) {
+  for (;;) {
+    const std::size_t below = std::size_t(keys[at] < bound) + std::size_t(keys[at + 1] < bound) +
+                              std::size_t(keys[at + 2] < bound) + std::size_t(keys[at + 3] < bound);
+    at += below;
+    if (below < 4) return at;
+  }
+}
+}  // namespace
+
+unsigned CellList::RowCursor::rows(std::size_t i, std::array<Range, 9>& out, bool upper_only) {
   const auto& g = m_cells.m_grid;
-  const std::uint64_t* keys = m_cells.m_cell_key.data();
-  const std::uint64_t k = keys[c];
+  const std::uint64_t* keys = m_cells.m_key.data();
+  const std::uint64_t k = keys[i];
   // Two divisions per cell (64-bit division is slow: this loop used to do twelve).
   const std::uint64_t q = k / g.dims[0];
   const std::uint64_t ix = k - q * g.dims[0];
@@ -137,37 +119,23 @@ unsigned CellList::RowCursor::rows(std::size_t c, std::array<Range, 9>& out, boo
   unsigned r = 0;
   if (upper_only) {
     // Rows 0-3 (dz = -1, or dz = 0 and dy = -1) hold only smaller keys. Of row 4, the cell's
-    // own, only the cell and the next one can hold particles after the cell's: no cursor.
-    const std::size_t hi = c + 1 + (ix + 1 < g.dims[0] && keys[c + 1] == k + 1);
-    out[count++] = {m_cells.m_cell_begin[c], m_cells.m_cell_begin[hi]};
+    // own, only the cell and the next one can hold particles after i: no cursor.
+    const std::uint64_t last = k + (ix + 1 < g.dims[0] ? 1 : 0);
+    out[count++] = {static_cast<std::uint32_t>(i),
+                    static_cast<std::uint32_t>(skip_below(keys, i, last + 1))};
     r = 5;
   }
   for (; r < 9; ++r) {
     const std::int64_t s = row_start(g, k, ix, r);
     const std::uint64_t start = s > 0 ? static_cast<std::uint64_t>(s) : 0;
-    // Between neighbouring cells a cursor mostly moves by 0 to 2. Keys ascend, so the move is
-    // the count of keys below the row's start among the next four: four independent loads
-    // (stepping one key at a time made each load wait for the one before: 4 % of a dilute
-    // re-sort), then a loop for the rare long moves (a new row). The sentinels, larger than any
-    // key, stop every scan.
-    std::size_t lo = m_lo[r];
-    for (;;) {
-      const std::size_t below = std::size_t(keys[lo] < start) + std::size_t(keys[lo + 1] < start) +
-                                std::size_t(keys[lo + 2] < start) +
-                                std::size_t(keys[lo + 3] < start);
-      lo += below;
-      if (below < 4) break;
-    }
+    const std::size_t lo = skip_below(keys, m_lo[r], start);
     m_lo[r] = lo;
     const std::int64_t jy = iy + static_cast<int>(r % 3) - 1;
     const std::int64_t jz = iz + static_cast<int>(r / 3) - 1;
     if (jy < 0 || jz < 0 || jy >= ny || jz >= nz) continue;
-    // A row holds at most 3 cells; keys ascend, so the count of keys <= last among the next
-    // three is the row's length (branch-free).
-    const std::uint64_t last = start + row_cells - 1;
-    const std::size_t hi =
-        lo + (keys[lo] <= last) + (keys[lo + 1] <= last) + (keys[lo + 2] <= last);
-    if (hi > lo) out[count++] = {m_cells.m_cell_begin[lo], m_cells.m_cell_begin[hi]};
+    const std::size_t hi = skip_below(keys, lo, start + row_cells);
+    out[count] = {static_cast<std::uint32_t>(lo), static_cast<std::uint32_t>(hi)};
+    count += hi > lo;  // an empty row is overwritten (branch-free: a dilute row is a coin toss)
   }
   return count;
 }

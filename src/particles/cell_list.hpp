@@ -2,9 +2,9 @@
 // Sorted cell list over a compressed (hashed) cell index. Cells are cubes of side h >= the
 // largest contact distance; a cell's key is its linear index in the virtual grid over the box
 // (fastest dimension: the box axis with the fewest cells, see CellGrid). Only occupied cells are
-// stored, as a sorted key array with CSR offsets into the cell-sorted particles: for 26.7 million
-// 70 um particles in the paper's box the virtual grid has 3.7e9 cells, which a dense array could
-// not hold, while this needs 12 bytes per occupied cell at most.
+// stored, implicitly: the cell-sorted particles keep their keys, and a cell is the run of
+// particles with its key. For 26.7 million 70 um particles in the paper's box the virtual grid
+// has 3.7e9 cells, which a dense array could not hold, while this needs nothing per cell.
 //
 // Neighbour rows: the 27 neighbours of a cell are 9 runs of 3 consecutive keys ("rows" along
 // the fastest key dimension), so each row is one contiguous range of sorted particles, found
@@ -52,54 +52,57 @@ struct CellGrid {
 
 class CellList {
  public:
-  /// Keys past the last occupied cell, so that row scans need no bounds checks.
+  /// Keys past the last particle, so that row scans need no bounds checks.
   static constexpr std::size_t kSentinels = 4;
 
-  /// Sorts particle keys; `order[new] = old` gives the cell order of the particles. Keys equal
-  /// to grid.cell_count() mark particles to drop: they come last and are not binned.
-  void sort(const CellGrid& grid, std::vector<std::uint64_t>& keys);
+  /// The keys to sort, one per particle: fill keys()[0, n) (resizing to n), then call sort().
+  std::vector<std::uint64_t>& keys() { return m_key; }
+  /// Sorts the keys; `order[new] = old` gives the cell order of the particles. Keys equal to
+  /// grid.cell_count() mark particles to drop: they come last and are not binned. The sorted
+  /// keys of the others stay (key()), followed by keys larger than any.
+  void sort(const CellGrid& grid);
 
   const std::vector<std::uint32_t>& order() const { return m_order; }
   std::size_t live_count() const { return m_live; }
   const CellGrid& grid() const { return m_grid; }
-  std::size_t occupied_cells() const { return m_cells; }
-  std::uint64_t cell_key(std::size_t c) const { return m_cell_key[c]; }
-  std::uint32_t cell_begin(std::size_t c) const { return m_cell_begin[c]; }
-  std::uint32_t cell_end(std::size_t c) const { return m_cell_begin[c + 1]; }
+  /// Cell key of the cell-sorted particle i (i < live_count()).
+  std::uint64_t key(std::size_t i) const { return m_key[i]; }
   std::size_t bytes() const;
 
-  /// Particle ranges of the (up to) 9 neighbour rows of successive cells. Construct at the
-  /// first cell of a chunk, then call rows() for cells in ascending order.
+  /// Particle ranges of the (up to) 9 neighbour rows of the cells of successive particles.
+  /// Construct at the first particle of a run, then call rows() for particles in ascending
+  /// order, once per cell (at its first particle in the run).
+  ///
+  /// A row's range is found on the sorted particle keys themselves, not on a list of occupied
+  /// cells: that needs no memory per cell (12 bytes per particle in a dilute suspension, where
+  /// most occupied cells hold one particle).
   class RowCursor {
    public:
     struct Range {
       std::uint32_t begin, end;
     };
-    RowCursor(const CellList& cells, std::size_t first_cell);
-    /// Fills up to 9 non-empty ranges for cell c; returns their count. With `upper_only`, only
-    /// the cells that can hold particles after those of cell c (the cell itself and the next
-    /// one in its row, then the 4 rows of larger keys), which is all a half neighbour list
-    /// needs; the first range is then cell c's, even where that is all.
-    unsigned rows(std::size_t c, std::array<Range, 9>& out, bool upper_only = false);
+    RowCursor(const CellList& cells, std::size_t first_particle);
+    /// Fills up to 9 non-empty ranges for the cell of particle i; returns their count. With
+    /// `upper_only`, only the cells that can hold particles after i (its cell and the next one
+    /// in its row, then the 4 rows of larger keys), which is all a half neighbour list needs;
+    /// the first range then starts at i.
+    unsigned rows(std::size_t i, std::array<Range, 9>& out, bool upper_only = false);
     /// Whether the cell of the last rows() call lies in the outermost layer of the grid (the
     /// only cells whose particles can be within a cell size of the box walls).
     bool last_on_grid_face() const { return m_on_face; }
 
    private:
     const CellList& m_cells;
-    std::array<std::size_t, 9> m_lo{};  // per row: first occupied cell with key >= row start
+    std::array<std::size_t, 9> m_lo{};  // per row: first particle with key >= row start
     bool m_on_face = true;
   };
 
  private:
   CellGrid m_grid;
   std::vector<std::uint32_t> m_order;
-  std::vector<std::uint64_t> m_cell_key;  // occupied cells, then kSentinels x UINT64_MAX
-  std::size_t m_cells = 0;
-  std::vector<std::uint32_t> m_cell_begin;
+  std::vector<std::uint64_t> m_key;  // sorted: the live particles', then sentinels
   std::size_t m_live = 0;
   RadixSortScratch m_scratch;
-  std::vector<std::uint32_t> m_chunk_counts;
 };
 
 }  // namespace pollen

@@ -64,7 +64,9 @@ PartnerSet brute_force(const ParticleStore& p, const BoxWalls& box, double skin)
     }
     const double pos[3] = {p.x[i], p.y[i], p.z[i]};
     for (unsigned w = 0; w < BoxWalls::kCount; ++w) {
-      if (box.gap(w, pos[BoxWalls::axis(w)]) < double(p.radius[i]) + skin)
+      // Over an outlet (shrunk by the skin) there is no wall to meet.
+      if (box.gap(w, pos[BoxWalls::axis(w)]) < double(p.radius[i]) + skin &&
+          !box.open_at(w, pos, skin))
         out.insert({p.id[i], kWallTag + w});
     }
   }
@@ -94,6 +96,46 @@ TEST(NeighbourSearch, RandomPolydisperseCloudMatchesBruteForce) {
     }
     check(std::move(p), box, 10e-6);
   }
+}
+
+// Lists rebuilt from a candidate list (two-level Verlet list, DemConfig::outer_skin) while the
+// particles move: after each rebuild, whether it re-sorted or only filtered the candidates,
+// exactly the brute-force set of the current positions. Walls with an outlet in the floor.
+TEST(NeighbourSearch, ListsFromCandidatesMatchBruteForceAsParticlesMove) {
+  ParticleStore p;
+  BoxWalls box;
+  box.hi = {1.5e-3, 1e-3, 1e-3};
+  box.openings.push_back({4, {0.3e-3, 0.3e-3}, {0.9e-3, 0.7e-3}});
+  for (std::uint32_t i = 0; i < 2000; ++i) {
+    const double r = (i % 4 == 0 ? 40e-6 : 25e-6);
+    const std::size_t at =
+        p.add(box.hi[0] * uniform01(7, 6 * i), box.hi[1] * uniform01(7, 6 * i + 1),
+              box.hi[2] * uniform01(7, 6 * i + 2), r, 1e-10, i);
+    p.vx[at] = 2.0 * (uniform01(7, 6 * i + 3) - 0.5);
+    p.vy[at] = 2.0 * (uniform01(7, 6 * i + 4) - 0.5);
+    p.vz[at] = 2.0 * (uniform01(7, 6 * i + 5) - 0.5);
+  }
+  DemConfig c;
+  c.box = box;
+  c.gravity = {0.0, 0.0, 0.0};
+  c.skin = 10e-6;
+  c.outer_skin = 40e-6;
+  c.dt = 1e-6;
+  DemSystem dem(c, std::move(p));
+  EXPECT_TRUE(from_list(dem) == brute_force(dem.particles(), box, c.skin));
+  std::uint64_t checked = 0;
+  while (dem.refilters() < 6) {
+    const std::uint64_t before = dem.rebuilds() + dem.refilters();
+    dem.prepare_neighbours();
+    if (dem.rebuilds() + dem.refilters() > before) {
+      EXPECT_TRUE(from_list(dem) == brute_force(dem.particles(), box, c.skin))
+          << "after " << dem.rebuilds() << " re-sorts and " << dem.refilters() << " refilters";
+      ++checked;
+    }
+    dem.advance();
+  }
+  EXPECT_GT(dem.rebuilds(), 2u);  // both kinds of rebuild were checked
+  EXPECT_GE(checked, 8u);
 }
 
 TEST(NeighbourSearch, ParticlesOnAndOutsideWallsMatchBruteForce) {

@@ -25,7 +25,7 @@ namespace {
 
 constexpr double kD = 70e-6, kRhoP = 1000.0;
 
-std::unique_ptr<coupling::CoupledSystem> make_system() {
+std::unique_ptr<coupling::CoupledSystem> make_system(double outer_skin = 0.0) {
   CaseFile f = CaseFile::parse(R"(
 [grid]
 cells = [3, 3, 3]
@@ -71,6 +71,7 @@ size = [0.002, 0.002]
   c.box.hi = {0.006, 0.006, 0.006};
   c.box.openings.push_back({5, {0.002, 0.002}, {0.004, 0.004}});
   c.skin = 0.25 * kD;
+  c.outer_skin = outer_skin;
   coupling::CouplingSettings s;
   s.dem_steps_per_gas_step = 100;
   return std::make_unique<coupling::CoupledSystem>(std::make_unique<DemSystem>(c, std::move(p)),
@@ -140,6 +141,28 @@ TEST(Restart, ContinuesBitForBit) {
   const auto back = coupling::read_checkpoint(dir, "case", *resumed);
   EXPECT_EQ(back.runout_bytes, 123u);
   for (int n = kFirst; n < kTotal; ++n) resumed->step();
+  expect_equal(*whole, *resumed);
+}
+
+// With a candidate list (DemConfig::outer_skin) the checkpoint also holds the candidates and
+// the displacement since they were found: the resumed run rebuilds its lists from them at the
+// same steps as the whole run.
+TEST(Restart, ContinuesBitForBitWithCandidateList) {
+  constexpr int kTotal = 4000, kFirst = 2345;
+  const double outer = 1.0 * kD;
+  auto whole = make_system(outer);
+  for (int n = 0; n < kTotal; ++n) whole->step();
+  auto first = make_system(outer);
+  for (int n = 0; n < kFirst; ++n) first->step();
+  EXPECT_GT(first->dem().refilters(), 0u);
+  const auto dir = fresh_dir("candidates");
+  coupling::write_checkpoint(dir, "case", *first, coupling::RunCounters{});
+  auto resumed = make_system(outer);
+  coupling::read_checkpoint(dir, "case", *resumed);
+  for (int n = kFirst; n < kTotal; ++n) resumed->step();
+  EXPECT_GT(whole->dem().refilters(), first->dem().refilters());
+  EXPECT_EQ(whole->dem().refilters(), resumed->dem().refilters());
+  EXPECT_EQ(whole->dem().rebuilds(), resumed->dem().rebuilds());
   expect_equal(*whole, *resumed);
 }
 

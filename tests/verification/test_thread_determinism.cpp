@@ -22,7 +22,7 @@ constexpr int kStepDivisor = 1;
 #endif
 
 ParticleStore run_layer(int threads, ContactScratch::Slots slots = ContactScratch::Slots::kChosen,
-                        bool skip_clear_owners = true) {
+                        bool skip_clear_owners = true, double outer_skin = 0.0) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   const double d = kPaperDiameter;
   DemConfig c = paper_particle_config();
@@ -34,6 +34,7 @@ ParticleStore run_layer(int threads, ContactScratch::Slots slots = ContactScratc
                   .diameter = d,
                   .density = kPaperDensity,
                   .seed = 11};
+  c.outer_skin = outer_skin;
   ParticleStore p;
   generate_layer(layer, p);
   DemSystem dem(c, std::move(p));
@@ -41,6 +42,7 @@ ParticleStore run_layer(int threads, ContactScratch::Slots slots = ContactScratc
   dem.set_skip_clear_owners(skip_clear_owners);
   for (int s = 0; s < 3000 / kStepDivisor; ++s) dem.step();
   EXPECT_GT(dem.rebuilds(), kStepDivisor == 1 ? 2u : 0u);
+  if (outer_skin > c.skin && kStepDivisor == 1) EXPECT_GT(dem.refilters(), 2u);
   return dem.particles();
 }
 
@@ -61,6 +63,14 @@ TEST(ThreadDeterminism, CollidingLayerIsBitwiseEqualFor1And2And3Threads) {
   const ParticleStore one = run_layer(1);
   expect_identical(one, run_layer(2));
   expect_identical(one, run_layer(3));
+}
+
+// Lists rebuilt from the candidate list between re-sorts (DemConfig::outer_skin), with the
+// history carried within the same particle order.
+TEST(ThreadDeterminism, CandidateListIsBitwiseEqualFor1And2Threads) {
+  const double outer_skin = 4.0 * paper_particle_config().skin;
+  const ParticleStore one = run_layer(1, ContactScratch::Slots::kChosen, true, outer_skin);
+  expect_identical(one, run_layer(2, ContactScratch::Slots::kChosen, true, outer_skin));
 }
 
 TEST(ThreadDeterminism, BedWorkloadIsBitwiseEqualFor1And2Threads) {
