@@ -117,6 +117,7 @@ void BM_Sort(benchmark::State& st) {
   const double cell = 2.0 * double(p.radius[0]) + dem.config().skin;
   const CellGrid grid = CellGrid::over_box(dem.config().box, cell);
   CellList cells;
+  std::vector<std::uint32_t> sort_scratch;
   auto& keys = cells.keys();
   auto compute_keys = [&] {
     keys.resize(p.size());
@@ -126,10 +127,10 @@ void BM_Sort(benchmark::State& st) {
     });
   };
   compute_keys();
-  cells.sort(grid);  // first touch outside the timing
+  cells.sort(grid, sort_scratch);  // first touch outside the timing
   for (auto _ : st) {
     compute_keys();
-    cells.sort(grid);
+    cells.sort(grid, sort_scratch);
     benchmark::ClobberMemory();
   }
   label(st);
@@ -141,13 +142,14 @@ void BM_Sort(benchmark::State& st) {
 void BM_NeighbourBuild(benchmark::State& st) {
   DemSystem dem = make_system(kind_of(st), st.range(0), 0);
   CellList cells;
+  std::vector<std::uint32_t> sort_scratch;
   const auto& p = dem.particles();
   auto& keys = cells.keys();
   keys.resize(p.size());
   const double cell = 2.0 * double(p.radius[0]) + dem.config().skin;
   const CellGrid grid = CellGrid::over_box(dem.config().box, cell);
   for (std::size_t i = 0; i < p.size(); ++i) keys[i] = grid.key_of(p.x[i], p.y[i], p.z[i]);
-  cells.sort(grid);  // already sorted by the system: identity order
+  cells.sort(grid, sort_scratch);  // already sorted by the system: identity order
   NeighbourList out, empty;
   NeighbourBuildScratch scratch;
   const std::vector<std::uint32_t> none;

@@ -133,7 +133,7 @@ void DemSystem::rebuild() {
           removing && m_removed[i] ? grid.cell_count() : grid.key_of(m_p.x[i], m_p.y[i], m_p.z[i]);
     }
   });
-  m_cells.sort(grid);
+  m_cells.sort(grid, m_new_of_old);  // written whole below
   const auto& order = m_cells.order();
   const std::size_t n = m_cells.live_count();
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
+#include <utility>
 
 #include "src/util/parallel.hpp"
 
@@ -38,12 +39,14 @@ unsigned CellGrid::key_bits() const {
   return static_cast<unsigned>(std::bit_width(cell_count()));
 }
 
-void CellList::sort(const CellGrid& grid) {
+void CellList::sort(const CellGrid& grid, std::vector<std::uint32_t>& scratch) {
   m_grid = grid;
   const std::size_t n = m_key.size();
   m_order.resize(n);
   std::iota(m_order.begin(), m_order.end(), 0u);
+  std::swap(m_scratch.values_tmp, scratch);  // lent for the sort
   radix_sort(m_key, m_order, grid.key_bits(), m_scratch);
+  std::swap(m_scratch.values_tmp, scratch);
   const std::uint64_t dead = grid.cell_count();
   m_live =
       static_cast<std::size_t>(std::lower_bound(m_key.begin(), m_key.end(), dead) - m_key.begin());
@@ -53,8 +56,7 @@ void CellList::sort(const CellGrid& grid) {
 }
 
 std::size_t CellList::bytes() const {
-  return m_order.capacity() * 4 + m_key.capacity() * 8 + m_scratch.keys_tmp.capacity() * 8 +
-         m_scratch.values_tmp.capacity() * 4;
+  return m_order.capacity() * 4 + m_key.capacity() * 8 + m_scratch.keys_tmp.capacity() * 8;
 }
 
 namespace {

@@ -59,8 +59,10 @@ class CellList {
   std::vector<std::uint64_t>& keys() { return m_key; }
   /// Sorts the keys; `order[new] = old` gives the cell order of the particles. Keys equal to
   /// grid.cell_count() mark particles to drop: they come last and are not binned. The sorted
-  /// keys of the others stay (key()), followed by keys larger than any.
-  void sort(const CellGrid& grid);
+  /// keys of the others stay (key()), followed by keys larger than any. `scratch` serves the
+  /// sort as a buffer of one value per particle, its content left undefined: the caller's own
+  /// buffer, used before or after (memory per particle is a budget).
+  void sort(const CellGrid& grid, std::vector<std::uint32_t>& scratch);
 
   const std::vector<std::uint32_t>& order() const { return m_order; }
   std::size_t live_count() const { return m_live; }
