@@ -104,7 +104,9 @@ class DemSystem {
   bool uses_candidates() const { return m_config.outer_skin > m_config.skin; }
   /// Whether the candidate list holds every pair within the skin now (DemConfig::outer_skin).
   bool candidates_valid() const {
-    return uses_candidates() && m_outer_bound <= 0.5 * (m_config.outer_skin - m_config.skin);
+    // (none found yet: a system restored from a run without them)
+    return uses_candidates() && m_candidates.particles() == m_p.size() &&
+           m_outer_bound <= 0.5 * (m_config.outer_skin - m_config.skin);
   }
   void refilter();
 
