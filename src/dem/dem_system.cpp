@@ -45,11 +45,16 @@ void DemSystem::prepare_neighbours() {
 }
 
 void DemSystem::refilter() {
-  // Forces are zeroed as at a re-sort: the contact pass writes only particles with partners,
-  // and those of the old list may have none now.
-  for (auto* c : {&m_p.fx, &m_p.fy, &m_p.fz, &m_p.tx, &m_p.ty, &m_p.tz}) {
-    parallel_for(tbb::blocked_range<std::size_t>(0, c->size(), 1 << 14), [&](const auto& r) {
-      std::fill(c->begin() + r.begin(), c->begin() + r.end(), 0.0);
+  // Forces are zeroed as at a re-sort, since the contact pass writes only particles with
+  // partners and those of the old list may have none now: only theirs, as the others have
+  // kept the zero of the last re-sort (a fifth of a suspension's particles have partners).
+  for (const auto* list : {&m_list.active, &m_list.receivers}) {
+    parallel_for(tbb::blocked_range<std::size_t>(0, list->size(), 1 << 12), [&](const auto& r) {
+      for (std::size_t k = r.begin(); k != r.end(); ++k) {
+        const std::uint32_t i = (*list)[k];
+        m_p.fx[i] = m_p.fy[i] = m_p.fz[i] = 0.0;
+        m_p.tx[i] = m_p.ty[i] = m_p.tz[i] = 0.0;
+      }
     });
   }
   std::swap(m_old_list, m_list);

@@ -236,19 +236,39 @@ void set_clearance(const ParticleStore& p, const BoxWalls& walls, NeighbourList&
 }
 }  // namespace
 
-// Pass 1 of a cell search: the partners of each chunk of particles in
-// scratch.chunk_partners, each particle's count in counts[i]; the rows once per cell.
+// What a search tallies per particle, in its chunk's ChunkTally: the slots, the owners (particles
+// with partners), the largest span j - i over particle partners; and, for a neighbour list
+// (has_lower given), each particle partner flagged as a receiver. Several lists may flag the
+// same particle: relaxed atomic stores of the same value 1, so the flags do not depend on the
+// order. Counting here saves the list's finish several passes over all particles.
+[[gnu::always_inline]] inline void tally(ChunkTally& t, std::uint32_t i, const std::uint32_t* kept,
+                                         std::size_t count, std::uint32_t n,
+                                         std::uint8_t* has_lower) {
+  t.slots += static_cast<std::uint32_t>(count);
+  t.owners += count > 0;
+  if (has_lower == nullptr) return;
+  std::size_t q = 0;
+  for (; q < count && kept[q] < n; ++q)  // particles first (ascending), then walls
+    std::atomic_ref<std::uint8_t>(has_lower[kept[q]]).store(1, std::memory_order_relaxed);
+  if (q > 0) t.span = std::max(t.span, kept[q - 1] - i);
+}
+
+// Pass 1 of a cell search: the partners of each chunk of particles in `chunk_partners`, each
+// particle's count in counts[i], the chunk's tally in scratch.tallies; the rows once per cell.
 void search_cells(const ParticleStore& p, const CellList& cells, const BoxWalls& walls, double skin,
-                  std::vector<std::uint32_t>& counts, std::vector<PartnerChunk>& chunk_partners) {
+                  std::vector<std::uint32_t>& counts, std::vector<PartnerChunk>& chunk_partners,
+                  std::uint8_t* has_lower, NeighbourBuildScratch& scratch) {
   const auto n = static_cast<std::uint32_t>(cells.live_count());
   const std::size_t chunks = (std::size_t{n} + kBuildChunk - 1) / kBuildChunk;
   chunk_partners.resize(chunks);
+  scratch.tallies.assign(chunks, ChunkTally{});
   counts.resize(std::size_t{n} + 1);  // each written below, then scanned in place
   parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const auto& r) {
     std::array<CellList::RowCursor::Range, 9> rows;
     Candidates cand;
     for (std::size_t ch = r.begin(); ch != r.end(); ++ch) {
       auto& partners = chunk_partners[ch];
+      ChunkTally t;
       std::size_t at = 0;
       const auto i_begin = static_cast<std::uint32_t>(ch * kBuildChunk);
       const auto i_end =
@@ -270,8 +290,10 @@ void search_cells(const ParticleStore& p, const CellList& cells, const BoxWalls&
         at = find_partners(p, i, rows.data(), row_count, near_walls, walls, skin, cand,
                            partners.data(), at, n);
         counts[i] = static_cast<std::uint32_t>(at - before);
+        tally(t, i, partners.data() + before, at - before, n, has_lower);
       }
       partners.resize(at);
+      scratch.tallies[ch] = t;
     }
   });
 }
@@ -279,10 +301,11 @@ void search_cells(const ParticleStore& p, const CellList& cells, const BoxWalls&
 // Pass 1 from candidates: those within `skin`, the same test as find_partners.
 void search_candidates(const ParticleStore& p, const BoxWalls& walls, double skin,
                        const CandidateList& cand, std::vector<std::uint32_t>& counts,
-                       NeighbourBuildScratch& scratch) {
+                       std::uint8_t* has_lower, NeighbourBuildScratch& scratch) {
   const auto n = static_cast<std::uint32_t>(p.size());
   const std::size_t chunks = (std::size_t{n} + kBuildChunk - 1) / kBuildChunk;
   scratch.chunk_partners.resize(chunks);
+  scratch.tallies.assign(chunks, ChunkTally{});
   counts.resize(std::size_t{n} + 1);
   parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const auto& r) {
     for (std::size_t ch = r.begin(); ch != r.end(); ++ch) {
@@ -292,6 +315,7 @@ void search_candidates(const ParticleStore& p, const BoxWalls& walls, double ski
       const std::uint32_t base = cand.offsets[i_begin];
       const std::uint32_t* from = cand.chunks[ch].data() - base;  // indexed by slot
       auto& partners = scratch.chunk_partners[ch];
+      ChunkTally t;
       std::size_t at = 0;
       for (std::uint32_t i = i_begin; i < i_end; ++i) {
         // Room for all of i's candidates; grown as needed, since few are kept (a buffer for
@@ -317,64 +341,63 @@ void search_candidates(const ParticleStore& p, const BoxWalls& walls, double ski
           at += keep;
         }
         counts[i] = static_cast<std::uint32_t>(at - before);
+        tally(t, i, partners.data() + before, at - before, n, has_lower);
       }
       partners.resize(at);
+      scratch.tallies[ch] = t;
     }
   });
 }
 
-// The counts become offsets, in place (exact sizes: memory per particle is a budget).
-void scan_counts(std::size_t n, std::vector<std::uint32_t>& offsets,
-                 NeighbourBuildScratch& scratch) {
-  const auto slot_count = [&](std::size_t i) { return offsets[i]; };
-  offsets[n] = static_cast<std::uint32_t>(chunk_totals(n, scratch.chunk_totals, slot_count));
-  emit_scan(n, scratch.chunk_totals, slot_count,
-            [&](std::size_t i, std::uint32_t at) { offsets[i] = at; });
+// Pass 2, one per chunk: the counts become offsets (in place; exact sizes: memory per particle
+// is a budget) and, for a neighbour list (`list` given), the chunk's owners are listed, its
+// partners copied into place and their history zeroed.
+void place(std::size_t n, std::vector<std::uint32_t>& offsets, NeighbourList* list,
+           NeighbourBuildScratch& scratch) {
+  const std::size_t chunks = scratch.tallies.size();
+  // Each chunk's first slot and first owner: a prefix over the chunks, in chunk order.
+  std::uint32_t slots = 0, owners = 0;
+  for (auto& t : scratch.tallies) {
+    slots += std::exchange(t.slots, slots);
+    owners += std::exchange(t.owners, owners);
+  }
+  offsets[n] = slots;
+  if (list) {
+    list->partner.resize(slots);
+    list->xi_x.resize(slots);
+    list->xi_y.resize(slots);
+    list->xi_z.resize(slots);
+    list->active.clear();
+    if (list->active.capacity() > 2 * owners) list->active.shrink_to_fit();
+    list->active.resize(owners);
+  }
+  parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const auto& r) {
+    for (std::size_t ch = r.begin(); ch != r.end(); ++ch) {
+      const auto i_begin = static_cast<std::uint32_t>(ch * kBuildChunk);
+      const auto i_end = static_cast<std::uint32_t>(std::min(n, (ch + 1) * kBuildChunk));
+      const std::uint32_t first = scratch.tallies[ch].slots;
+      std::uint32_t at = first, owner = scratch.tallies[ch].owners;
+      for (std::uint32_t i = i_begin; i < i_end; ++i) {
+        const std::uint32_t count = offsets[i];
+        offsets[i] = at;
+        at += count;
+        if (list && count > 0) list->active[owner++] = i;
+      }
+      if (!list) continue;
+      const auto& partners = scratch.chunk_partners[ch];
+      std::copy(partners.begin(), partners.end(), list->partner.begin() + first);
+      for (auto* xi : {&list->xi_x, &list->xi_y, &list->xi_z})
+        std::fill(xi->begin() + first, xi->begin() + at, 0.0f);
+    }
+  });
 }
 
-// Pass 2: the counts become offsets and the chunks' partners are copied into place.
-void gather_partners(std::size_t n, std::vector<std::uint32_t>& offsets,
-                     std::vector<std::uint32_t>& partner, NeighbourBuildScratch& scratch) {
-  scan_counts(n, offsets, scratch);
-  partner.resize(offsets[n]);
-  parallel_for(
-      tbb::blocked_range<std::size_t>(0, scratch.chunk_partners.size(), 1), [&](const auto& r) {
-        for (std::size_t ch = r.begin(); ch != r.end(); ++ch) {
-          const auto& partners = scratch.chunk_partners[ch];
-          if (partners.empty()) continue;
-          std::copy(partners.begin(), partners.end(), partner.begin() + offsets[ch * kBuildChunk]);
-        }
-      });
-}
-
-// Everything else of the list once offsets and partners are in place: the active and receiver
-// lists, the largest span, the history (zero, then carried over) and the clearances.
+// Everything else of the list once pass 2 is done: the receivers, the largest span, the radii,
+// the history carried over and the clearances.
 void finish_list(const ParticleStore& p, const BoxWalls& walls, const NeighbourList& old,
                  const std::vector<std::uint32_t>& new_of_old, NeighbourList& out,
                  NeighbourBuildScratch& scratch) {
   const auto n = static_cast<std::uint32_t>(out.particles());
-  const std::size_t slots = out.offsets[n];
-  out.xi_x.resize(slots);
-  out.xi_y.resize(slots);
-  out.xi_z.resize(slots);
-  out.has_lower.resize(n);
-  const auto owns = [&](std::size_t i) { return out.offsets[i + 1] > out.offsets[i]; };
-  const std::size_t n_active = chunk_totals(n, scratch.chunk_totals, owns);
-  out.active.clear();
-  if (out.active.capacity() > 2 * n_active) out.active.shrink_to_fit();
-  out.active.resize(n_active);
-  emit_scan(n, scratch.chunk_totals, owns, [&](std::size_t i, std::uint32_t at) {
-    if (out.offsets[i + 1] > out.offsets[i]) out.active[at] = static_cast<std::uint32_t>(i);
-  });
-  // Receivers: every partner of some lower list. Several lists may flag the same particle;
-  // relaxed atomic stores of the same value 1, so the result does not depend on the order.
-  std::fill(out.has_lower.begin(), out.has_lower.end(), std::uint8_t{0});
-  parallel_for(tbb::blocked_range<std::uint32_t>(0, n, 4096), [&](const auto& r) {
-    for (std::uint32_t i = r.begin(); i != r.end(); ++i)
-      for (std::uint32_t s = out.offsets[i]; s < out.offsets[i + 1] && out.partner[s] < n; ++s)
-        std::atomic_ref<std::uint8_t>(out.has_lower[out.partner[s]])
-            .store(1, std::memory_order_relaxed);
-  });
   const auto receives = [&](std::size_t i) { return out.has_lower[i]; };
   const std::size_t n_receivers = chunk_totals(n, scratch.chunk_totals, receives);
   out.receivers.clear();
@@ -383,21 +406,8 @@ void finish_list(const ParticleStore& p, const BoxWalls& walls, const NeighbourL
   emit_scan(n, scratch.chunk_totals, receives, [&](std::size_t i, std::uint32_t at) {
     if (out.has_lower[i]) out.receivers[at] = static_cast<std::uint32_t>(i);
   });
-
-  out.max_span = parallel_reduce(
-      tbb::blocked_range<std::uint32_t>(0, n, 4096), std::uint32_t{0},
-      [&](const auto& r, std::uint32_t span) {
-        for (std::uint32_t i = r.begin(); i != r.end(); ++i) {
-          const std::uint32_t s_begin = out.offsets[i], s_end = out.offsets[i + 1];
-          std::fill(out.xi_x.begin() + s_begin, out.xi_x.begin() + s_end, 0.0f);
-          std::fill(out.xi_y.begin() + s_begin, out.xi_y.begin() + s_end, 0.0f);
-          std::fill(out.xi_z.begin() + s_begin, out.xi_z.begin() + s_end, 0.0f);
-          for (std::uint32_t s = s_begin; s < s_end && out.partner[s] < n; ++s)
-            span = std::max(span, out.partner[s] - i);
-        }
-        return span;
-      },
-      [](std::uint32_t a, std::uint32_t b) { return std::max(a, b); });
+  out.max_span = 0;
+  for (const auto& t : scratch.tallies) out.max_span = std::max(out.max_span, t.span);
   const auto [r_min, r_max] = parallel_reduce(
       tbb::blocked_range<std::uint32_t>(0, n, 1 << 14),
       std::pair<float, float>{std::numeric_limits<float>::max(), 0.0f},
@@ -416,6 +426,12 @@ void finish_list(const ParticleStore& p, const BoxWalls& walls, const NeighbourL
   set_clearance(p, walls, out);
 }
 
+// The receiver flags start clear; the searches set them.
+std::uint8_t* cleared_flags(NeighbourList& out, std::size_t n) {
+  out.has_lower.assign(n, 0);
+  return out.has_lower.data();
+}
+
 void build_neighbour_list(const ParticleStore& p, const CellList& cells, const BoxWalls& walls,
                           double skin, const NeighbourList& old,
                           const std::vector<std::uint32_t>& old_of_new,
@@ -423,23 +439,25 @@ void build_neighbour_list(const ParticleStore& p, const CellList& cells, const B
                           NeighbourBuildScratch& scratch) {
   (void)old_of_new;  // the carry-over walks the old list and needs only new_of_old
   const std::size_t n = cells.live_count();
-  search_cells(p, cells, walls, skin, out.offsets, scratch.chunk_partners);
-  gather_partners(n, out.offsets, out.partner, scratch);
+  std::uint8_t* flags = cleared_flags(out, n);
+  search_cells(p, cells, walls, skin, out.offsets, scratch.chunk_partners, flags, scratch);
+  place(n, out.offsets, &out, scratch);
   finish_list(p, walls, old, new_of_old, out, scratch);
 }
 
 void build_candidates(const ParticleStore& p, const CellList& cells, const BoxWalls& walls,
                       double skin, CandidateList& out, NeighbourBuildScratch& scratch) {
-  search_cells(p, cells, walls, skin, out.offsets, out.chunks);
-  scan_counts(cells.live_count(), out.offsets, scratch);
+  search_cells(p, cells, walls, skin, out.offsets, out.chunks, nullptr, scratch);
+  place(cells.live_count(), out.offsets, nullptr, scratch);
 }
 
 void filter_neighbour_list(const ParticleStore& p, const BoxWalls& walls, double skin,
                            const CandidateList& candidates, const NeighbourList& old,
                            const std::vector<std::uint32_t>& new_of_old, NeighbourList& out,
                            NeighbourBuildScratch& scratch) {
-  search_candidates(p, walls, skin, candidates, out.offsets, scratch);
-  gather_partners(p.size(), out.offsets, out.partner, scratch);
+  std::uint8_t* flags = cleared_flags(out, p.size());
+  search_candidates(p, walls, skin, candidates, out.offsets, flags, scratch);
+  place(p.size(), out.offsets, &out, scratch);
   finish_list(p, walls, old, new_of_old, out, scratch);
 }
 

@@ -77,8 +77,15 @@ struct CandidateList {
   std::size_t bytes() const;
 };
 
+// Per chunk of a list build: its slots and owners (then, after pass 2, its first slot and
+// first owner) and the largest span j - i of its particle pairs.
+struct ChunkTally {
+  std::uint32_t slots = 0, owners = 0, span = 0;
+};
+
 struct NeighbourBuildScratch {
   std::vector<PartnerChunk> chunk_partners;
+  std::vector<ChunkTally> tallies;
   std::vector<std::uint32_t> chunk_totals;  // per chunk of particles, then summed
 };
 
