@@ -1,7 +1,10 @@
 #pragma once
 // Branch-free helpers that take the same spelling for double and xsimd::batch<double>.
 // xsimd 8.1 has scalar sqrt/min/max/fma but no scalar select: it is added here.
+#include <immintrin.h>
+
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <type_traits>
 #include <xsimd/xsimd.hpp>
@@ -37,6 +40,26 @@ template <class A>
 xsimd::batch_bool<double, A> both(const xsimd::batch_bool<double, A>& a,
                                   const xsimd::batch_bool<double, A>& b) {
   return a & b;
+}
+
+/// A mask as bits, lane k in bit k.
+inline std::uint64_t bits(bool mask) {
+  return mask ? 1u : 0u;
+}
+template <class A>
+std::uint64_t bits(const xsimd::batch_bool<double, A>& mask) {
+  using B = xsimd::batch_bool<double, A>;
+#if defined(__AVX512F__)
+  if constexpr (B::size == 8) return static_cast<std::uint64_t>(__mmask8(mask));
+#endif
+#if defined(__AVX__)
+  if constexpr (B::size == 4) return static_cast<std::uint64_t>(_mm256_movemask_pd(__m256d(mask)));
+#endif
+  alignas(64) bool lanes[B::size];
+  mask.store_aligned(lanes);
+  std::uint64_t out = 0;
+  for (std::size_t k = 0; k < B::size; ++k) out |= std::uint64_t(lanes[k]) << k;
+  return out;
 }
 
 /// Whether any lane of a mask is set.

@@ -8,6 +8,7 @@
 #include <limits>
 #include <utility>
 
+#include "kernels/simd/lanes.hpp"
 #include "src/util/parallel.hpp"
 
 namespace pollen {
@@ -131,7 +132,24 @@ std::size_t find_partners(const ParticleStore& p, std::uint32_t i,
   const double xi = p.x[i], yi = p.y[i], zi = p.z[i];
   const double r_i = p.radius[i], reach_i = r_i + skin;
   const std::uint32_t* js = cand.j.data();
-  for (std::size_t q = 0; q < cand.count; ++q) {
+  std::size_t q = 0;
+  // A vector of candidates at a time (the candidate search of a two-level list tests about 7
+  // per particle in a suspension, a bed's search about 30): the same operations in the same
+  // order as the scalar test below, so the same pairs.
+  using simd::Batch;
+  const Batch bx(xi), by(yi), bz(zi), br(r_i), bskin(skin);
+  for (; q + simd::kWidth <= cand.count; q += simd::kWidth) {
+    const Batch dx = bx - simd::gather<Batch>(p.x.data(), js + q);
+    const Batch dy = by - simd::gather<Batch>(p.y.data(), js + q);
+    const Batch dz = bz - simd::gather<Batch>(p.z.data(), js + q);
+    const Batch reach = (br + simd::gather<Batch>(p.radius.data(), js + q)) + bskin;
+    const std::uint64_t close = simd::bits(dx * dx + dy * dy + dz * dz < reach * reach);
+    for (std::size_t t = 0; t < simd::kWidth; ++t) {
+      partners[at] = js[q + t];  // written always, kept where close
+      at += (close >> t) & 1u;
+    }
+  }
+  for (; q < cand.count; ++q) {
     const std::uint32_t j = js[q];
     const double dx = xi - p.x[j], dy = yi - p.y[j], dz = zi - p.z[j];
     // (r_i + r_j) + skin: the same bits whichever particle is the owner.
