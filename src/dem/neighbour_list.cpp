@@ -271,6 +271,14 @@ void set_clearance(const ParticleStore& p, const BoxWalls& walls, NeighbourList&
   if (q > 0) t.span = std::max(t.span, kept[q - 1] - i);
 }
 
+// Whether particle i keeps wall w within `skin`, the test of find_partners.
+inline bool keeps_wall(const ParticleStore& p, const BoxWalls& walls, double skin, std::uint32_t i,
+                       unsigned w) {
+  const double pos[3] = {p.x[i], p.y[i], p.z[i]};
+  return walls.gap(w, pos[BoxWalls::axis(w)]) < double(p.radius[i]) + skin &&
+         (walls.openings.empty() || !walls.open_at(w, pos, skin));
+}
+
 // Pass 1 of a cell search: the partners of each chunk of particles in `chunk_partners`, each
 // particle's count in counts[i], the chunk's tally in scratch.tallies; the rows once per cell.
 void search_cells(const ParticleStore& p, const CellList& cells, const BoxWalls& walls, double skin,
@@ -316,7 +324,10 @@ void search_cells(const ParticleStore& p, const CellList& cells, const BoxWalls&
   });
 }
 
-// Pass 1 from candidates: those within `skin`, the same test as find_partners.
+// Pass 1 from candidates: those within `skin`, the same test as find_partners. Flat over a
+// chunk's candidates, not per particle (a suspension's particle has about 2, so a loop per
+// particle mispredicted its exit about once each): each slot's owner is spread first, then
+// the test runs a vector of slots at a time, then the kept ones are compacted and counted.
 void search_candidates(const ParticleStore& p, const BoxWalls& walls, double skin,
                        const CandidateList& cand, std::vector<std::uint32_t>& counts,
                        std::uint8_t* has_lower, NeighbourBuildScratch& scratch) {
@@ -326,41 +337,85 @@ void search_candidates(const ParticleStore& p, const BoxWalls& walls, double ski
   scratch.tallies.assign(chunks, ChunkTally{});
   counts.resize(std::size_t{n} + 1);
   parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const auto& r) {
+    // Per slot of the chunk, kept by each thread between builds.
+    thread_local std::vector<std::uint32_t> owner;
+    thread_local std::vector<std::uint8_t> keep;
     for (std::size_t ch = r.begin(); ch != r.end(); ++ch) {
       const auto i_begin = static_cast<std::uint32_t>(ch * kBuildChunk);
       const auto i_end =
           static_cast<std::uint32_t>(std::min<std::size_t>(n, i_begin + kBuildChunk));
       const std::uint32_t base = cand.offsets[i_begin];
-      const std::uint32_t* from = cand.chunks[ch].data() - base;  // indexed by slot
+      const std::size_t m = cand.offsets[i_end] - base;
+      const std::uint32_t* from = cand.chunks[ch].data();
+      if (owner.size() < m + kRun) owner.resize(m + m / 4 + kRun);
+      if (keep.size() < m + simd::kWidth) keep.resize(m + m / 4 + simd::kWidth);
+      for (std::uint32_t i = i_begin; i < i_end; ++i) {
+        const std::uint32_t at = cand.offsets[i] - base,
+                            len = cand.offsets[i + 1] - cand.offsets[i];
+        std::uint32_t* out = owner.data() + at;
+        if (len <= kRun) {
+          for (std::uint32_t t = 0; t < kRun; ++t) out[t] = i;  // one vector store
+        } else {
+          for (std::uint32_t t = 0; t < len; ++t) out[t] = i;
+        }
+        counts[i] = 0;
+      }
+      // The test: walls (j >= n, a few slots) apart, since their index is no particle's.
+      std::size_t q = 0;
+      using simd::Batch;
+      const Batch bskin(skin);
+      for (; q + simd::kWidth <= m; q += simd::kWidth) {
+        std::uint32_t jj[simd::kWidth];
+        bool wall = false;
+        for (std::size_t t = 0; t < simd::kWidth; ++t) {
+          wall |= from[q + t] >= n;
+          jj[t] = std::min(from[q + t], n - 1);
+        }
+        const std::uint32_t* ii = owner.data() + q;
+        const Batch dx = simd::gather<Batch>(p.x.data(), ii) - simd::gather<Batch>(p.x.data(), jj);
+        const Batch dy = simd::gather<Batch>(p.y.data(), ii) - simd::gather<Batch>(p.y.data(), jj);
+        const Batch dz = simd::gather<Batch>(p.z.data(), ii) - simd::gather<Batch>(p.z.data(), jj);
+        const Batch reach =
+            (simd::gather<Batch>(p.radius.data(), ii) + simd::gather<Batch>(p.radius.data(), jj)) +
+            bskin;
+        const std::uint64_t close = simd::bits(dx * dx + dy * dy + dz * dz < reach * reach);
+        for (std::size_t t = 0; t < simd::kWidth; ++t) keep[q + t] = (close >> t) & 1u;
+        if (wall) {
+          for (std::size_t t = 0; t < simd::kWidth; ++t)
+            if (from[q + t] >= n)
+              keep[q + t] = keeps_wall(p, walls, skin, owner[q + t], from[q + t] - n);
+        }
+      }
+      for (; q < m; ++q) {
+        const std::uint32_t i = owner[q], j = from[q];
+        if (j >= n) {
+          keep[q] = keeps_wall(p, walls, skin, i, j - n);
+          continue;
+        }
+        const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+        const double reach = (double(p.radius[i]) + double(p.radius[j])) + skin;
+        keep[q] = dx * dx + dy * dy + dz * dz < reach * reach;
+      }
+      // Compaction, in slot order (partners stay ascending), with the counts and the tally.
+      // Room for the kept ones only (few: a buffer for all would hold the candidates twice).
+      std::size_t kept = 0;
+      for (q = 0; q < m; ++q) kept += keep[q];
       auto& partners = scratch.chunk_partners[ch];
+      grow_to(partners, kept + 1);
       ChunkTally t;
       std::size_t at = 0;
-      for (std::uint32_t i = i_begin; i < i_end; ++i) {
-        // Room for all of i's candidates; grown as needed, since few are kept (a buffer for
-        // all of a chunk's would hold the candidates twice over).
-        const std::size_t most = cand.offsets[i + 1] - cand.offsets[i];
-        grow_to(partners, at + most);
-        const std::size_t before = at;
-        const double pos[3] = {p.x[i], p.y[i], p.z[i]};
-        const double r_i = p.radius[i], reach_i = r_i + skin;
-        for (std::uint32_t s = cand.offsets[i]; s < cand.offsets[i + 1]; ++s) {
-          const std::uint32_t j = from[s];
-          bool keep;
-          if (j < n) {
-            const double dx = pos[0] - p.x[j], dy = pos[1] - p.y[j], dz = pos[2] - p.z[j];
-            const double reach = (r_i + double(p.radius[j])) + skin;
-            keep = dx * dx + dy * dy + dz * dz < reach * reach;
-          } else {
-            const unsigned w = j - n;
-            keep = walls.gap(w, pos[BoxWalls::axis(w)]) < reach_i &&
-                   (walls.openings.empty() || !walls.open_at(w, pos, skin));
-          }
-          partners[at] = j;  // written always, kept where close
-          at += keep;
+      for (q = 0; q < m; ++q) {
+        const std::uint32_t i = owner[q], j = from[q];
+        partners[at] = j;  // written always, kept where close
+        at += keep[q];
+        counts[i] += keep[q];
+        if (keep[q] && j < n) {
+          std::atomic_ref<std::uint8_t>(has_lower[j]).store(1, std::memory_order_relaxed);
+          t.span = std::max(t.span, j - i);
         }
-        counts[i] = static_cast<std::uint32_t>(at - before);
-        tally(t, i, partners.data() + before, at - before, n, has_lower);
       }
+      for (std::uint32_t i = i_begin; i < i_end; ++i) t.owners += counts[i] > 0;
+      t.slots = static_cast<std::uint32_t>(at);
       partners.resize(at);
       scratch.tallies[ch] = t;
     }
