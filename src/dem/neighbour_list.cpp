@@ -93,9 +93,9 @@ inline void grow_to(std::vector<std::uint32_t>& v, std::size_t size) {
 }
 
 // Candidates of one particle: the indices of its neighbour rows, flat, so that the distance
-// test is one loop without a branch per row or per hit (in a dilute suspension a row holds 0,
-// 1 or 2 particles, and the branches of nested loops mispredicted about once per row).
-// A row of at most kRun particles is written as kRun consecutive indices in one go (of which
+// test is one loop (a vector at a time) without a branch per row or per hit (in a dilute suspension
+// a row holds 0, 1 or 2 particles, and the branches of nested loops mispredicted about once per
+// row). A row of at most kRun particles is written as kRun consecutive indices in one go (of which
 // its length counts); longer rows (a bed) take a loop.
 constexpr std::uint32_t kRun = 8;
 struct Candidates {
@@ -117,6 +117,15 @@ struct Candidates {
   }
 };
 
+// Whether particle i has wall w within `skin`. Over an outlet the wall is missing; near its rim
+// it is kept (the particle may move onto the wall within the skin before the next build).
+inline bool keeps_wall(const ParticleStore& p, const BoxWalls& walls, double skin, std::uint32_t i,
+                       unsigned w) {
+  const double pos[3] = {p.x[i], p.y[i], p.z[i]};
+  return walls.gap(w, pos[BoxWalls::axis(w)]) < double(p.radius[i]) + skin &&
+         (walls.openings.empty() || !walls.open_at(w, pos, skin));
+}
+
 // Partners of particle i in its cell's upper rows (`rows[0]` holds its own cell, where only
 // j > i count), then its walls, appended to `partners` at `at` (room is reserved by the
 // caller); returns the new end.
@@ -130,7 +139,7 @@ std::size_t find_partners(const ParticleStore& p, std::uint32_t i,
   cand.append(i + 1, rows[0].end);
   for (unsigned r = 1; r < row_count; ++r) cand.append(rows[r].begin, rows[r].end);
   const double xi = p.x[i], yi = p.y[i], zi = p.z[i];
-  const double r_i = p.radius[i], reach_i = r_i + skin;
+  const double r_i = p.radius[i];
   const std::uint32_t* js = cand.j.data();
   std::size_t q = 0;
   // A vector of candidates at a time (the candidate search of a two-level list tests about 7
@@ -158,16 +167,11 @@ std::size_t find_partners(const ParticleStore& p, std::uint32_t i,
     at += dx * dx + dy * dy + dz * dz < reach * reach;
   }
   if (!near_walls) return at;
-  const double pos[3] = {xi, yi, zi};
-  for (unsigned w = 0; w < BoxWalls::kCount; ++w) {
-    // Over an outlet the wall is missing; near its rim it is kept (the particle may move onto
-    // the wall within the skin before the next build).
-    if (walls.gap(w, pos[BoxWalls::axis(w)]) < reach_i &&
-        (walls.openings.empty() || !walls.open_at(w, pos, skin)))
-      partners[at++] = n + w;
-  }
+  for (unsigned w = 0; w < BoxWalls::kCount; ++w)
+    if (keeps_wall(p, walls, skin, i, w)) partners[at++] = n + w;
   return at;
 }
+
 // Each old pair with history moves to the list of its new lower index, negated if the order
 // of the two flipped. Pairs are unique, so every new slot is written at most once.
 void carry_history(const NeighbourList& old, const std::vector<std::uint32_t>& new_of_old,
@@ -269,14 +273,6 @@ void set_clearance(const ParticleStore& p, const BoxWalls& walls, NeighbourList&
   for (; q < count && kept[q] < n; ++q)  // particles first (ascending), then walls
     std::atomic_ref<std::uint8_t>(has_lower[kept[q]]).store(1, std::memory_order_relaxed);
   if (q > 0) t.span = std::max(t.span, kept[q - 1] - i);
-}
-
-// Whether particle i keeps wall w within `skin`, the test of find_partners.
-inline bool keeps_wall(const ParticleStore& p, const BoxWalls& walls, double skin, std::uint32_t i,
-                       unsigned w) {
-  const double pos[3] = {p.x[i], p.y[i], p.z[i]};
-  return walls.gap(w, pos[BoxWalls::axis(w)]) < double(p.radius[i]) + skin &&
-         (walls.openings.empty() || !walls.open_at(w, pos, skin));
 }
 
 // Pass 1 of a cell search: the partners of each chunk of particles in `chunk_partners`, each
