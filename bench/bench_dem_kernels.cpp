@@ -105,12 +105,15 @@ void BM_SortAndRebuild(benchmark::State& st) {
     benchmark::ClobberMemory();
   }
   label(st);
-  // keys (8 w + 8 r), radix passes (4 x 24 B r+w), 12 state columns permuted (2 x 88 B), list.
-  set_rate(st, double(dem.particles().size()), 16 + 4 * 24 + 2 * 88 + 16);
+  // keys (8 w + 8 r), the radix sort's one pass through memory (8 B histogram read, 12 B read
+  // and 12 B written; the buckets are sorted in cache), 12 state columns permuted (2 x 88 B),
+  // list.
+  set_rate(st, double(dem.particles().size()), 16 + 32 + 2 * 88 + 16);
 }
 
 // Sort alone: cell keys of the particles and the stable radix sort giving the cell order
-// (keys 8 B written, then per 8-bit pass 12 B read and 12 B written, 5 passes here).
+// (keys 8 B written; the top digit's pass reads the keys for its histogram, 8 B, then reads and
+// writes 12 B; the buckets' digit passes run in cache).
 void BM_Sort(benchmark::State& st) {
   DemSystem dem = make_system(kind_of(st), st.range(0), 0);
   const auto& p = dem.particles();
@@ -134,9 +137,8 @@ void BM_Sort(benchmark::State& st) {
     benchmark::ClobberMemory();
   }
   label(st);
-  const double passes = std::ceil(grid.key_bits() / 8.0);
-  st.counters["radix_passes"] = passes;
-  set_rate(st, double(p.size()), 8 + passes * 24);
+  st.counters["digit_passes"] = std::ceil(grid.key_bits() / 8.0);
+  set_rate(st, double(p.size()), 8 + 8 + 24);
 }
 
 void BM_NeighbourBuild(benchmark::State& st) {
