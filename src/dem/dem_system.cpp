@@ -169,7 +169,7 @@ void DemSystem::rebuild() {
         for (std::size_t i = r.begin(); i != r.end(); ++i)
           std::memcpy(raw + i * sizeof(V), &column[order[i]], sizeof(V));
       });
-      std::memcpy(column.data(), raw, n * sizeof(V));
+      if (n > 0) std::memcpy(column.data(), raw, n * sizeof(V));  // (no null pointers: UB)
       column.resize(n);
     }
   });
