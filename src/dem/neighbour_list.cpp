@@ -117,6 +117,14 @@ struct Candidates {
   }
 };
 
+// Whether particles i and j are closer than (r_i + r_j) + skin: the same bits whichever is
+// the owner. The vector bodies below compute the same, lane by lane.
+inline bool within_reach(const ParticleStore& p, std::uint32_t i, std::uint32_t j, double skin) {
+  const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+  const double reach = (double(p.radius[i]) + double(p.radius[j])) + skin;
+  return dx * dx + dy * dy + dz * dz < reach * reach;
+}
+
 // Whether particle i has wall w within `skin`. Over an outlet the wall is missing; near its rim
 // it is kept (the particle may move onto the wall within the skin before the next build).
 inline bool keeps_wall(const ParticleStore& p, const BoxWalls& walls, double skin, std::uint32_t i,
@@ -159,12 +167,8 @@ std::size_t find_partners(const ParticleStore& p, std::uint32_t i,
     }
   }
   for (; q < cand.count; ++q) {
-    const std::uint32_t j = js[q];
-    const double dx = xi - p.x[j], dy = yi - p.y[j], dz = zi - p.z[j];
-    // (r_i + r_j) + skin: the same bits whichever particle is the owner.
-    const double reach = (r_i + double(p.radius[j])) + skin;
-    partners[at] = j;  // written always, kept where close
-    at += dx * dx + dy * dy + dz * dz < reach * reach;
+    partners[at] = js[q];  // written always, kept where close
+    at += within_reach(p, i, js[q], skin);
   }
   if (!near_walls) return at;
   for (unsigned w = 0; w < BoxWalls::kCount; ++w)
@@ -388,9 +392,7 @@ void search_candidates(const ParticleStore& p, const BoxWalls& walls, double ski
           keep[q] = keeps_wall(p, walls, skin, i, j - n);
           continue;
         }
-        const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
-        const double reach = (double(p.radius[i]) + double(p.radius[j])) + skin;
-        keep[q] = dx * dx + dy * dy + dz * dz < reach * reach;
+        keep[q] = within_reach(p, i, j, skin);
       }
       // Compaction, in slot order (partners stay ascending), with the counts and the tally.
       // Room for the kept ones only (few: a buffer for all would hold the candidates twice).
