@@ -670,10 +670,22 @@ double contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
       // was live once stays live until the next build, the bound only grows), so zeroing them
       // too is harmless: the whole range where most particles have partners, else the two lists
       // (branch-free; a particle in both is zeroed twice).
-      if (!sparse) {
+      //
+      // The whole range is zeroed piecewise as the sweep comes to it: before each block's sums,
+      // up to its largest partner, so that the lines are still in cache when the sums add to
+      // them (zeroing it all first: 3 % slower on the bed, bench/README.md).
+      std::uint32_t zeroed = a;  // [a, zeroed) is zeroed
+      const auto zero_below = [&](std::uint32_t to) {
+        to = std::min(to, e);
+        if (to <= zeroed) return;
         for (double* c :
              {p.fx.data(), p.fy.data(), p.fz.data(), p.tx.data(), p.ty.data(), p.tz.data()})
-          std::fill(c + a, c + e, 0.0);
+          std::fill(c + zeroed, c + to, 0.0);
+        zeroed = to;
+      };
+      if (!sparse) {
+        // The cross pairs' partners lie below a + max_span.
+        zero_below(a + nl.max_span + 1);
       } else {
         const auto [v_begin, v_end] = sub(nl.receivers);
         const std::pair<const std::uint32_t*, const std::uint32_t*> lists[2] = {
@@ -744,6 +756,11 @@ double contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
         const std::size_t last = all_slots ? find_touching<true>(p, nl, b, act, first, live, e)
                                            : find_touching<false>(p, nl, b, act, first, live, e);
         evaluate(p, nl, b, law, dt, uniform_inv_mass, nl.uniform_radius);
+        if (!sparse) {
+          std::uint32_t top = act[last - 1] + 1;  // the owners, and every partner
+          for (std::size_t q = 0; q < b.count; ++q) top = std::max(top, b.j[q] + 1);
+          zero_below(top);
+        }
         // The torque pass reads the cross pairs with copies of the cursors; the force pass,
         // second, advances them.
         torque_cursors.assign(cursors.begin(), cursors.end());
@@ -755,6 +772,7 @@ double contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
         if (motion) move_below(act[last - 1] + 1);
         first = last;
       }
+      if (!sparse) zero_below(e);
       if (motion) {
         move_below(e);
         range_speed2[r] = speed2;
