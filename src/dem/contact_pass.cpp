@@ -17,10 +17,12 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
+#include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <bit>
+#include <chrono>
 #include <limits>
 #include <type_traits>
 #include <utility>
@@ -582,8 +584,28 @@ double contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
   std::vector<std::uint32_t> bound(ranges + 1, n);
   bound[0] = 0;
   const double total = double(nl.offsets[n]) + double(n);
+  // Shares of the work: equal, or (one range per thread, timed before) inversely to each
+  // range's seconds per unit of work, each kept within half and twice the equal share.
+  const bool balance = scratch.ranges == 0;
+  if (!balance || scratch.seconds_per_work.size() != ranges || scratch.balanced_for != n) {
+    scratch.seconds_per_work.assign(ranges, 0.0);
+    scratch.balanced_for = n;
+  }
+  std::vector<double> share(ranges, 1.0 / ranges);
+  if (balance &&
+      *std::min_element(scratch.seconds_per_work.begin(), scratch.seconds_per_work.end()) > 0.0) {
+    double sum = 0.0;
+    for (std::uint32_t r = 0; r < ranges; ++r) sum += 1.0 / scratch.seconds_per_work[r];
+    for (std::uint32_t r = 0; r < ranges; ++r)
+      share[r] = std::clamp(1.0 / scratch.seconds_per_work[r] / sum, 0.5 / ranges, 2.0 / ranges);
+    double kept = 0.0;
+    for (double f : share) kept += f;
+    for (double& f : share) f /= kept;
+  }
+  double cumulative = 0.0;
   for (std::uint32_t r = 1; r < ranges; ++r) {
-    const double target = total * r / ranges;
+    cumulative += share[r - 1];
+    const double target = total * cumulative;
     std::uint32_t lo = bound[r - 1], hi = n;  // first i with offsets[i] + i >= target
     while (lo < hi) {
       const std::uint32_t mid = lo + (hi - lo) / 2;
@@ -640,9 +662,11 @@ double contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
   }
   if (scratch.own.size() < ranges) scratch.own.resize(ranges);
   std::vector<double> range_speed2(ranges, 0.0);
-  parallel_for(tbb::blocked_range<std::uint32_t>(0, ranges, 1), [&](const auto& rr) {
+  std::vector<double> range_seconds(ranges, 0.0);
+  const auto sweep = [&](const tbb::blocked_range<std::uint32_t>& rr) {
     std::vector<CrossCursor> cursors, torque_cursors;
     for (std::uint32_t r = rr.begin(); r != rr.end(); ++r) {
+      const auto started = std::chrono::steady_clock::now();
       ContactPairs& b = scratch.own[r];
       const std::uint32_t a = bound[r], e = bound[r + 1];
       if (a == e) continue;
@@ -777,8 +801,24 @@ double contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
         move_below(e);
         range_speed2[r] = speed2;
       }
+      range_seconds[r] =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     }
-  });
+  };
+  // The static partitioner gives each thread the same range in every step, so that a range's
+  // time measures one core (the balance above then also evens out unequal cores).
+  parallel_for(tbb::blocked_range<std::uint32_t>(0, ranges, 1), sweep, tbb::static_partitioner{});
+  if (balance) {
+    // Smoothed over a few steps: one step's time is noisy (interrupts, the other process).
+    for (std::uint32_t r = 0; r < ranges; ++r) {
+      const double work =
+          double(nl.offsets[bound[r + 1]] - nl.offsets[bound[r]]) + double(bound[r + 1] - bound[r]);
+      if (!(work > 0.0 && range_seconds[r] > 0.0)) continue;
+      const double rate = range_seconds[r] / work;
+      double& kept = scratch.seconds_per_work[r];
+      kept = kept > 0.0 ? 0.75 * kept + 0.25 * rate : rate;
+    }
+  }
   return motion ? std::sqrt(*std::max_element(range_speed2.begin(), range_speed2.end())) : 0.0;
 }
 

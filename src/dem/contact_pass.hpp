@@ -49,6 +49,12 @@ struct ContactScratch {
   // Bit i: particle i's force or torque was written this step (where few particles have
   // partners; contact_pass.cpp). The others keep force and torque +0.
   std::vector<std::uint64_t> forced;
+  // Time balance of the ranges (one per thread only): the seconds per unit of work (particles
+  // + list slots) each range took in the last steps, and the particle count they are for.
+  // The cut follows them, so that a costlier part of the box or a slower core gets less; any
+  // cut gives the same bits.
+  std::vector<double> seconds_per_work;
+  std::size_t balanced_for = 0;
   std::vector<ContactPairs> cross;
   std::vector<ContactPairs> own;  // per range: the pairs of its current block
   std::size_t bytes() const;

@@ -68,6 +68,12 @@ class DemSystem {
   void set_contact_ranges(std::size_t ranges) { m_contact_scratch.ranges = ranges; }
   void set_contact_slots(ContactScratch::Slots slots) { m_contact_scratch.slots = slots; }
   void set_skip_clear_owners(bool skip) { m_contact_scratch.skip_clear_owners = skip; }
+  /// The time balance's state, seconds per unit of work per range (ContactScratch): tests set
+  /// it to move the ranges' cut at will. The next step's timings then update it.
+  void set_contact_balance(std::vector<double> seconds_per_work) {
+    m_contact_scratch.seconds_per_work = std::move(seconds_per_work);
+    m_contact_scratch.balanced_for = m_p.size();
+  }
   const NeighbourList& neighbours() const { return m_list; }
   NeighbourList& neighbours() { return m_list; }
   std::uint64_t steps() const { return m_steps; }

@@ -27,17 +27,25 @@ inline void fork_join_acquire([[maybe_unused]] void* sync) {
 }  // namespace detail
 
 // The sync object is static, so a task can acquire it before it reads anything of the loop's
-// closure (whose captures live on the forking thread's stack).
-template <class Range, class Body>
-void parallel_for(const Range& range, const Body& body) {
+// closure (whose captures live on the forking thread's stack). `partitioner`: oneTBB's, e.g.
+// tbb::static_partitioner, which gives each thread the same share of the range in every call.
+template <class Range, class Body, class Partitioner>
+void parallel_for(const Range& range, const Body& body, const Partitioner& partitioner) {
   static char sync = 0;
   detail::fork_join_release(&sync);
-  tbb::parallel_for(range, [&body](const Range& sub) {
-    detail::fork_join_acquire(&sync);
-    body(sub);
-    detail::fork_join_release(&sync);
-  });
+  tbb::parallel_for(
+      range,
+      [&body](const Range& sub) {
+        detail::fork_join_acquire(&sync);
+        body(sub);
+        detail::fork_join_release(&sync);
+      },
+      partitioner);
   detail::fork_join_acquire(&sync);
+}
+template <class Range, class Body>
+void parallel_for(const Range& range, const Body& body) {
+  pollen::parallel_for(range, body, tbb::auto_partitioner{});
 }
 
 template <class Range, class Value, class Body, class Join>

@@ -104,6 +104,27 @@ TEST(ThreadDeterminism, ContactRangesDoNotChangeTheResult) {
   expect_identical(gas, run(WorkloadKind::kSuspension, 20000, 400, 7));
 }
 
+// With one range per thread the cut follows the ranges' measured times (ContactScratch::
+// seconds_per_work), so it moves from step to step. Forced here to jump between a quarter and
+// three quarters of the work every step: the same bits as a single range.
+TEST(ThreadDeterminism, TimeBalancedCutsGiveTheSameBits) {
+  auto run = [](WorkloadKind kind, std::size_t n, int steps, bool skew) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+    Workload w = make_workload(kind, n);
+    DemSystem dem(w.config, std::move(w.particles));
+    if (!skew) dem.set_contact_ranges(1);
+    for (int s = 0; s < steps / kStepDivisor; ++s) {
+      if (skew) dem.set_contact_balance(s % 2 ? std::vector{3.0, 1.0} : std::vector{1.0, 3.0});
+      dem.step();
+    }
+    return dem.particles();
+  };
+  expect_identical(run(WorkloadKind::kBed, 20000, 100, false),
+                   run(WorkloadKind::kBed, 20000, 100, true));
+  expect_identical(run(WorkloadKind::kSuspension, 20000, 400, false),
+                   run(WorkloadKind::kSuspension, 20000, 400, true));
+}
+
 // DemSystem::step() moves each particle within the contact sweep once its force is complete;
 // compute_forces() then integrate() do the same in two passes. Same bits, with many ranges
 // (pairs across them), walls, a frame acceleration and re-sorts, and on the suspension.
