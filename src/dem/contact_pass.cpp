@@ -697,7 +697,7 @@ double contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
       //
       // The whole range is zeroed piecewise as the sweep comes to it: before each block's sums,
       // up to its largest partner, so that the lines are still in cache when the sums add to
-      // them (zeroing it all first: 3 % slower on the bed, bench/README.md).
+      // them (zeroing it all first: 2 % slower on the bed, bench/README.md).
       std::uint32_t zeroed = a;  // [a, zeroed) is zeroed
       const auto zero_below = [&](std::uint32_t to) {
         to = std::min(to, e);
