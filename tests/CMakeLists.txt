@@ -19,6 +19,7 @@ endfunction()
 
 pollen_test(test_dem_unit LABEL dem SOURCES
   unit/test_linear_spring_dashpot.cpp
+  unit/test_records.cpp
   unit/test_radix_sort.cpp
   unit/test_neighbour_search.cpp
   unit/test_history.cpp)

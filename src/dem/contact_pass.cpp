@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "kernels/simd/lanes.hpp"
+#include "kernels/simd/records.hpp"
 #include "src/dem/integrate_pass.hpp"
 #include "src/util/parallel.hpp"
 
@@ -38,14 +39,14 @@ void ContactPairs::grow(std::size_t pairs, std::size_t ended_slots) {
   if (i.size() < pairs) {
     pairs = std::max(pairs, 2 * i.size());
     for (auto* v : {&i, &j, &slot}) v->resize(pairs);
-    for (auto* v : {&fx, &fy, &fz, &tx, &ty, &tz, &ux, &uy, &uz, &nx, &ny, &nz, &overlap})
-      v->resize(pairs);
+    for (auto* v : {&on_i, &on_j}) v->resize(simd::kRecord * pairs);
+    for (auto* v : {&nx, &ny, &nz, &overlap}) v->resize(pairs);
   }
   if (ended.size() < ended_slots) ended.resize(std::max(ended_slots, 2 * ended.size()));
 }
 
 std::size_t ContactPairs::bytes() const {
-  return i.capacity() * (3 * 4 + 13 * 8) +
+  return i.capacity() * (3 * 4 + 4 * 8) + (on_i.capacity() + on_j.capacity()) * 8 +
          (ended.capacity() + work.capacity() + live.capacity()) * 4;
 }
 
@@ -164,16 +165,10 @@ template <class T, bool kUniformMass, bool kPartnerTorque, bool kTwo = false>
     simd::scatter_narrowed(nl.xi_y.data(), slot, xi.y);
     simd::scatter_narrowed(nl.xi_z.data(), slot, xi.z);
   }
-  lane.store(b.fx.data(), res.force.x);
-  lane.store(b.fy.data(), res.force.y);
-  lane.store(b.fz.data(), res.force.z);
-  lane.store(b.tx.data(), res.torque.x);
-  lane.store(b.ty.data(), res.torque.y);
-  lane.store(b.tz.data(), res.torque.z);
+  simd::store_records(b.on_i.data() + simd::kRecord * k, res.force, res.torque);
   if constexpr (kPartnerTorque) {
-    lane.store(b.ux.data(), r_j * res.lever.x);
-    lane.store(b.uy.data(), r_j * res.lever.y);
-    lane.store(b.uz.data(), r_j * res.lever.z);
+    simd::store_records(b.on_j.data() + simd::kRecord * k,
+                        Vec3<T>{-res.force.x, -res.force.y, -res.force.z}, r_j * res.lever);
   }
 }
 
@@ -318,9 +313,11 @@ template <bool kAllSlots>
         prefetched = line;
         const std::size_t q = std::size_t(line) * 8;
         for (const double* c : {p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(),
-                                p.vz.data(), p.wx.data(), p.wy.data(), p.wz.data(), p.fx.data(),
-                                p.fy.data(), p.fz.data(), p.tx.data(), p.ty.data(), p.tz.data()})
+                                p.vz.data(), p.wx.data(), p.wy.data(), p.wz.data()})
           __builtin_prefetch(c + q);
+        // Their force records: 8 x 48 B, six lines.
+        for (std::size_t l = 0; l < 6; ++l)
+          __builtin_prefetch(p.ft.data() + simd::kRecord * q + 8 * l);
       }
     }
     const std::size_t before = b.count;
@@ -330,7 +327,7 @@ template <bool kAllSlots>
       b.touching_seen += b.count - before;
     }
     // Particles with something to add (touching pairs, pairs with later ranges, walls) are
-    // the sums' work; the others keep the zero or the lower partners' sum already in p.f.
+    // the sums' work; the others keep the zero or the lower partners' sum already in p.ft.
     if (b.count > before || stop < s_end) {
       if (b.work.size() <= b.work_count) b.work.resize(2 * b.work_count + 64);
       b.work[b.work_count++] = i;
@@ -409,34 +406,33 @@ struct CrossCursor {
 inline void mark_forced(std::uint64_t* forced, std::uint32_t i) {
   forced[i >> 6] |= std::uint64_t{1} << (i & 63);
 }
-// Whether some component is not +0 (-0 counts: the skipping motion assumes +0).
-inline bool has_bits(const Vec3<double>& v) {
-  return (std::bit_cast<std::uint64_t>(v.x) | std::bit_cast<std::uint64_t>(v.y) |
-          std::bit_cast<std::uint64_t>(v.z)) != 0;
-}
 
 // Phase 3: each particle of the block's work list sums, after the contributions of its lower
-// partners already in p.f, p.t, its own pairs in list order (and gives each partner its share),
-// then its pairs with later ranges, then its walls. Torques first, then forces and walls: one
-// component set at a time keeps the loop's pointers in registers.
-//   a*: the particle sums (p.t or p.f); own*: the pair values for the owner; other*: for the
-//   partner (added; for forces the owner's value is subtracted instead).
-//   kMark: mark the particles written in `forced` (forces only).
-template <bool kForce, bool kMark = false>
-[[gnu::always_inline]] inline void sum_part(
-    double* __restrict ax, double* __restrict ay, double* __restrict az,
-    const double* __restrict own_x, const double* __restrict own_y, const double* __restrict own_z,
-    const double* __restrict other_x, const double* __restrict other_y,
-    const double* __restrict other_z, const std::uint32_t* __restrict bi,
-    const std::uint32_t* __restrict bj, std::size_t count, const std::uint32_t* __restrict work,
-    std::size_t work_count, const std::uint32_t* __restrict offsets, CrossCursor* cursors,
-    std::size_t cursor_count, ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
-    const LinearSpringDashpot::Coefficients& law, double dt, std::uint64_t* __restrict forced,
-    double uniform_sqrt_m = 0.0) {
+// partners already in p.ft, its own pairs in list order (and gives each partner its share),
+// then its pairs with later ranges, then its walls; force and torque as one record
+// (kernels/simd/records.hpp), each component in that order.
+//   kPartnerRecord: the partners' records are b.on_j (else i's with the force negated: equal
+//   radii). kMark: mark the particles written in `forced`.
+template <bool kPartnerRecord, bool kMark>
+[[gnu::noinline]] void sum_block(ParticleStore& p, NeighbourList& nl, const ContactPairs& b,
+                                 CrossCursor* cursors, std::size_t cursor_count,
+                                 const BoxWalls& walls,
+                                 const LinearSpringDashpot::Coefficients& law, double dt,
+                                 std::uint64_t* __restrict forced, double uniform_sqrt_m) {
+  using simd::Record;
+  constexpr std::size_t R = simd::kRecord;
   const auto n = static_cast<std::uint32_t>(p.size());
+  double* __restrict acc = p.ft.data();
+  const double* __restrict on_i = b.on_i.data();
+  const double* __restrict on_j = b.on_j.data();
+  const std::uint32_t* __restrict bi = b.i.data();
+  const std::uint32_t* __restrict bj = b.j.data();
+  const std::uint32_t* __restrict work = b.work.data();
+  const std::uint32_t* __restrict offsets = nl.offsets.data();
+  const std::size_t count = b.count, work_count = b.work_count;
   std::size_t k = 0;
   for (std::size_t m = 0; m < work_count; ++m) {
-    if (kForce && m + kOwnersAhead < work_count) {
+    if (m + kOwnersAhead < work_count) {
       // Walls: the wall contact reads the particle's whole state (sparse in a suspension).
       const std::uint32_t ahead = work[m + kOwnersAhead];
       const std::uint32_t s_last = offsets[ahead + 1] - 1;
@@ -456,90 +452,56 @@ template <bool kForce, bool kMark = false>
     // zero that the list build wrote (lists do not change between builds).
     if (s_end == s_begin) continue;
     // Zeroed at the start of the pass, then the lower partners' contributions.
-    Vec3<double> a{ax[i], ay[i], az[i]};
+    Record a = Record::load(acc + R * i);
     for (; k < count && bi[k] == i; ++k) {
-      a += Vec3<double>{own_x[k], own_y[k], own_z[k]};
+      const Record own = Record::load(on_i + R * k);
+      a += own;
       const std::uint32_t j = bj[k];
-      if constexpr (kForce) {
-        ax[j] -= own_x[k];
-        ay[j] -= own_y[k];
-        az[j] -= own_z[k];
-        if constexpr (kMark) mark_forced(forced, j);
-      } else {
-        ax[j] += other_x[k];
-        ay[j] += other_y[k];
-        az[j] += other_z[k];
-      }
+      Record other = Record::load(acc + R * j);
+      other += kPartnerRecord ? Record::load(on_j + R * k) : own.with_a_negated();
+      other.store(acc + R * j);
+      if constexpr (kMark) mark_forced(forced, j);
     }
     for (std::size_t c = 0; c < cursor_count; ++c) {
-      for (CrossCursor& cur = cursors[c]; cur.at(i); cur.next()) {
-        const ContactPairs& x = *cur.t;
-        if constexpr (kForce) {
-          a += Vec3<double>{x.fx[cur.q], x.fy[cur.q], x.fz[cur.q]};
-        } else {
-          a += Vec3<double>{x.tx[cur.q], x.ty[cur.q], x.tz[cur.q]};
-        }
+      for (CrossCursor& cur = cursors[c]; cur.at(i); cur.next())
+        a += Record::load(cur.t->on_i.data() + R * cur.q);
+    }
+    if (nl.partner[s_end - 1] >= n) {
+      std::uint32_t s = s_end;
+      while (s > s_begin && nl.partner[s - 1] >= n) --s;
+      const Own own{{p.x[i], p.y[i], p.z[i]},
+                    {p.vx[i], p.vy[i], p.vz[i]},
+                    {p.wx[i], p.wy[i], p.wz[i]},
+                    double(p.radius[i]),
+                    uniform_sqrt_m > 0.0 ? uniform_sqrt_m : std::sqrt(1.0 / double(p.inv_mass[i]))};
+      for (; s < s_end; ++s) {
+        const auto r = wall_contact(nl, s, nl.partner[s] - n, walls, own, law, dt);
+        a += Record::of(r.force, r.torque);
       }
     }
-    if constexpr (kForce) {
-      if (nl.partner[s_end - 1] >= n) {
-        std::uint32_t s = s_end;
-        while (s > s_begin && nl.partner[s - 1] >= n) --s;
-        const Own own{
-            {p.x[i], p.y[i], p.z[i]},
-            {p.vx[i], p.vy[i], p.vz[i]},
-            {p.wx[i], p.wy[i], p.wz[i]},
-            double(p.radius[i]),
-            uniform_sqrt_m > 0.0 ? uniform_sqrt_m : std::sqrt(1.0 / double(p.inv_mass[i]))};
-        Vec3<double> t{p.tx[i], p.ty[i], p.tz[i]};
-        for (; s < s_end; ++s) {
-          const auto r = wall_contact(nl, s, nl.partner[s] - n, walls, own, law, dt);
-          a += r.force;
-          t += r.torque;
-        }
-        p.tx[i] = t.x;
-        p.ty[i] = t.y;
-        p.tz[i] = t.z;
-      }
-    }
-    ax[i] = a.x;
-    ay[i] = a.y;
-    az[i] = a.z;
+    a.store(acc + R * i);
     // Only where something is not +0: the particles near a wall are owners every step, and
     // marking them all would mark about every word.
     if constexpr (kMark) {
-      if (has_bits(a) || has_bits(Vec3<double>{p.tx[i], p.ty[i], p.tz[i]})) mark_forced(forced, i);
+      if (a.any_bits()) mark_forced(forced, i);
     }
   }
 }
 
-[[gnu::noinline]] void sum_torques(ParticleStore& p, NeighbourList& nl, const ContactPairs& b,
-                                   bool uniform_radius, CrossCursor* cursors,
-                                   std::size_t cursor_count, const BoxWalls& walls,
-                                   const LinearSpringDashpot::Coefficients& law, double dt) {
-  const double* ox = uniform_radius ? b.tx.data() : b.ux.data();
-  const double* oy = uniform_radius ? b.ty.data() : b.uy.data();
-  const double* oz = uniform_radius ? b.tz.data() : b.uz.data();
-  sum_part<false>(p.tx.data(), p.ty.data(), p.tz.data(), b.tx.data(), b.ty.data(), b.tz.data(), ox,
-                  oy, oz, b.i.data(), b.j.data(), b.count, b.work.data(), b.work_count,
-                  nl.offsets.data(), cursors, cursor_count, p, nl, walls, law, dt, nullptr);
-}
-
-[[gnu::noinline]] void sum_forces(ParticleStore& p, NeighbourList& nl, const ContactPairs& b,
-                                  CrossCursor* cursors, std::size_t cursor_count,
-                                  const BoxWalls& walls,
-                                  const LinearSpringDashpot::Coefficients& law, double dt,
-                                  std::uint64_t* forced, double uniform_sqrt_m = 0.0) {
-  const auto sum = [&](auto mark) {
-    sum_part<true, decltype(mark)::value>(
-        p.fx.data(), p.fy.data(), p.fz.data(), b.fx.data(), b.fy.data(), b.fz.data(), nullptr,
-        nullptr, nullptr, b.i.data(), b.j.data(), b.count, b.work.data(), b.work_count,
-        nl.offsets.data(), cursors, cursor_count, p, nl, walls, law, dt, forced, uniform_sqrt_m);
-  };
-  if (forced) {
-    sum(std::true_type{});
+void sum_block(ParticleStore& p, NeighbourList& nl, const ContactPairs& b, CrossCursor* cursors,
+               std::size_t cursor_count, const BoxWalls& walls,
+               const LinearSpringDashpot::Coefficients& law, double dt, std::uint64_t* forced,
+               double uniform_sqrt_m) {
+  const bool partner_record = !nl.uniform_radius;
+  if (partner_record && forced) {
+    sum_block<true, true>(p, nl, b, cursors, cursor_count, walls, law, dt, forced, uniform_sqrt_m);
+  } else if (partner_record) {
+    sum_block<true, false>(p, nl, b, cursors, cursor_count, walls, law, dt, forced, uniform_sqrt_m);
+  } else if (forced) {
+    sum_block<false, true>(p, nl, b, cursors, cursor_count, walls, law, dt, forced, uniform_sqrt_m);
   } else {
-    sum(std::false_type{});
+    sum_block<false, false>(p, nl, b, cursors, cursor_count, walls, law, dt, forced,
+                            uniform_sqrt_m);
   }
 }
 
@@ -664,7 +626,7 @@ double contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
   std::vector<double> range_speed2(ranges, 0.0);
   std::vector<double> range_seconds(ranges, 0.0);
   const auto sweep = [&](const tbb::blocked_range<std::uint32_t>& rr) {
-    std::vector<CrossCursor> cursors, torque_cursors;
+    std::vector<CrossCursor> cursors;
     for (std::uint32_t r = rr.begin(); r != rr.end(); ++r) {
       const auto started = std::chrono::steady_clock::now();
       ContactPairs& b = scratch.own[r];
@@ -702,9 +664,7 @@ double contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
       const auto zero_below = [&](std::uint32_t to) {
         to = std::min(to, e);
         if (to <= zeroed) return;
-        for (double* c :
-             {p.fx.data(), p.fy.data(), p.fz.data(), p.tx.data(), p.ty.data(), p.tz.data()})
-          std::fill(c + zeroed, c + to, 0.0);
+        std::fill(p.ft.data() + simd::kRecord * zeroed, p.ft.data() + simd::kRecord * to, 0.0);
         zeroed = to;
       };
       if (!sparse) {
@@ -718,14 +678,11 @@ double contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
           const std::size_t z_end = std::size_t(list_end - list);
           for (std::size_t z = 0; z < z_end; ++z) {
             if (z + kOwnersAhead < z_end) {  // sparse lists: each line is a miss, fetch ahead
-              const std::uint32_t ahead = list[z + kOwnersAhead];
-              for (double* c :
-                   {p.fx.data(), p.fy.data(), p.fz.data(), p.tx.data(), p.ty.data(), p.tz.data()})
-                __builtin_prefetch(c + ahead, 1);
+              const double* ahead = p.ft.data() + simd::kRecord * list[z + kOwnersAhead];
+              __builtin_prefetch(ahead, 1);
+              __builtin_prefetch(ahead + simd::kRecord - 1, 1);  // the record may span 2 lines
             }
-            const std::uint32_t i = list[z];
-            p.fx[i] = p.fy[i] = p.fz[i] = 0.0;
-            p.tx[i] = p.ty[i] = p.tz[i] = 0.0;
+            std::fill_n(p.ft.data() + simd::kRecord * list[z], simd::kRecord, 0.0);
           }
         }
       }
@@ -734,17 +691,13 @@ double contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
       for (std::size_t t = task_begin[r]; t < task_begin[r + 1]; ++t) {
         const ContactPairs& x = scratch.cross[t];
         const bool same = nl.uniform_radius;  // the partner's torque is the owner's
-        const double* ux = same ? x.tx.data() : x.ux.data();
-        const double* uy = same ? x.ty.data() : x.uy.data();
-        const double* uz = same ? x.tz.data() : x.uz.data();
+        constexpr std::size_t R = simd::kRecord;
         for (std::size_t q = 0; q < x.count; ++q) {
           const std::uint32_t j = x.j[q];
-          p.fx[j] -= x.fx[q];
-          p.fy[j] -= x.fy[q];
-          p.fz[j] -= x.fz[q];
-          p.tx[j] += ux[q];
-          p.ty[j] += uy[q];
-          p.tz[j] += uz[q];
+          simd::Record other = simd::Record::load(p.ft.data() + R * j);
+          other += same ? simd::Record::load(x.on_i.data() + R * q).with_a_negated()
+                        : simd::Record::load(x.on_j.data() + R * q);
+          other.store(p.ft.data() + R * j);
           if (forced) mark_forced(forced, j);
         }
       }
@@ -785,13 +738,7 @@ double contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
           for (std::size_t q = 0; q < b.count; ++q) top = std::max(top, b.j[q] + 1);
           zero_below(top);
         }
-        // The torque pass reads the cross pairs with copies of the cursors; the force pass,
-        // second, advances them.
-        torque_cursors.assign(cursors.begin(), cursors.end());
-        sum_torques(p, nl, b, nl.uniform_radius, torque_cursors.data(), torque_cursors.size(),
-                    walls, law, dt);
-        sum_forces(p, nl, b, cursors.data(), cursors.size(), walls, law, dt, forced,
-                   uniform_sqrt_m);
+        sum_block(p, nl, b, cursors.data(), cursors.size(), walls, law, dt, forced, uniform_sqrt_m);
         // Every particle up to the block's last owner is complete (only lower owners add).
         if (motion) move_below(act[last - 1] + 1);
         first = last;

@@ -15,9 +15,9 @@ namespace pollen {
 // are written per particle by different threads; sharing a line cost 13 % on the bed (2 threads).
 struct alignas(64) ContactPairs {
   std::vector<std::uint32_t> i, j, slot;
-  std::vector<double> fx, fy, fz;           // force on i [N]; j gets the opposite
-  std::vector<double> tx, ty, tz;           // torque on i [N m]
-  std::vector<double> ux, uy, uz;           // torque on j [N m] (not filled for equal radii: = t)
+  // Records of six (kernels/simd/records.hpp): force [N] and torque [N m] on i, and on j (not
+  // filled for equal radii: j gets i's force negated and the same torque).
+  std::vector<double> on_i, on_j;
   std::vector<double> nx, ny, nz, overlap;  // unit normal j -> i and overlap [m] (first pass)
   std::size_t count = 0;
   std::vector<std::uint32_t> ended;  // slots found apart (their history is dropped)
@@ -61,7 +61,7 @@ struct ContactScratch {
 };
 
 /// Contact forces and torques on every particle from its neighbour-list partners (particles
-/// and walls), written to p.f*, p.t* for the particles that have partners; the others keep the
+/// and walls), written to p.ft for the particles that have partners; the others keep the
 /// zero force written at the list build (DemSystem::rebuild), since lists are fixed between
 /// builds; updates the tangential history in `nl`. Each pair is evaluated once (Newton's third
 /// law); each particle's force is summed in ascending partner order, then its walls, whatever

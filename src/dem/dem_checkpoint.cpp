@@ -16,7 +16,7 @@ void DemSystem::save_state(BinaryWriter& out) const {
   int column = 0;
   // for_each_column only reads here; it has no const overload.
   const_cast<ParticleStore&>(m_p).for_each_column(
-      [&](const auto& c) { out.vector(fmt::format("dem.column.{}", column++), c); });
+      [&](const auto& c, std::size_t) { out.vector(fmt::format("dem.column.{}", column++), c); });
   out.vector("dem.list.offsets", m_list.offsets);
   out.vector("dem.list.partner", m_list.partner);
   out.vector("dem.list.xi_x", m_list.xi_x);
@@ -51,8 +51,9 @@ void DemSystem::load_state(BinaryReader& in) {
   m_p = ParticleStore{};
   if (in.value<std::uint8_t>("dem.has_fluid_force")) m_p.enable_fluid_force();
   int column = 0;
-  m_p.for_each_column(
-      [&](auto& c) { in.vector(fmt::format("dem.column.{}", column++), c, std::size_t(n)); });
+  m_p.for_each_column([&](auto& c, std::size_t per) {
+    in.vector(fmt::format("dem.column.{}", column++), c, per * std::size_t(n));
+  });
   in.vector("dem.list.offsets", m_list.offsets, std::size_t(n) + 1);
   in.vector("dem.list.partner", m_list.partner);
   in.vector("dem.list.xi_x", m_list.xi_x, m_list.partner.size());

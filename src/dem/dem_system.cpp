@@ -52,8 +52,8 @@ void DemSystem::refilter() {
     parallel_for(tbb::blocked_range<std::size_t>(0, list->size(), 1 << 12), [&](const auto& r) {
       for (std::size_t k = r.begin(); k != r.end(); ++k) {
         const std::uint32_t i = (*list)[k];
-        m_p.fx[i] = m_p.fy[i] = m_p.fz[i] = 0.0;
-        m_p.tx[i] = m_p.ty[i] = m_p.tz[i] = 0.0;
+        std::fill_n(m_p.ft.data() + ParticleStore::kForceTorque * i, ParticleStore::kForceTorque,
+                    0.0);
       }
     });
   }
@@ -175,12 +175,11 @@ void DemSystem::rebuild() {
   });
   // Forces are not permuted but zeroed: the contact pass writes only particles with partners
   // (see contact_pass.hpp), so a particle without any keeps this zero until the next build.
-  for (auto* c : {&m_p.fx, &m_p.fy, &m_p.fz, &m_p.tx, &m_p.ty, &m_p.tz}) {
-    c->resize(n);
-    parallel_for(tbb::blocked_range<std::size_t>(0, n, 1 << 14), [&](const auto& r) {
-      std::fill(c->begin() + r.begin(), c->begin() + r.end(), 0.0);
-    });
-  }
+  m_p.ft.resize(ParticleStore::kForceTorque * n);
+  parallel_for(tbb::blocked_range<std::size_t>(0, n, 1 << 14), [&](const auto& r) {
+    std::fill(m_p.ft.begin() + ParticleStore::kForceTorque * r.begin(),
+              m_p.ft.begin() + ParticleStore::kForceTorque * r.end(), 0.0);
+  });
 
   std::swap(m_old_list, m_list);
   if (uses_candidates()) {

@@ -15,13 +15,14 @@ EnergyBudget energy_budget(const DemSystem& dem) {
   EnergyBudget e;
   for (std::uint32_t i = 0; i < n; ++i) {
     const double inv_m = p.inv_mass[i], m = 1.0 / inv_m, r = p.radius[i];
-    const double vx = p.vx[i] + half_dt * (p.fx[i] * inv_m + g.x);
-    const double vy = p.vy[i] + half_dt * (p.fy[i] * inv_m + g.y);
-    const double vz = p.vz[i] + half_dt * (p.fz[i] * inv_m + g.z);
+    const Vec3<double> f = p.force(i), t = p.torque(i);
+    const double vx = p.vx[i] + half_dt * (f.x * inv_m + g.x);
+    const double vy = p.vy[i] + half_dt * (f.y * inv_m + g.y);
+    const double vz = p.vz[i] + half_dt * (f.z * inv_m + g.z);
     const double inertia = 0.4 * m * r * r, inv_i = 1.0 / inertia;
-    const double wx = p.wx[i] + half_dt * p.tx[i] * inv_i;
-    const double wy = p.wy[i] + half_dt * p.ty[i] * inv_i;
-    const double wz = p.wz[i] + half_dt * p.tz[i] * inv_i;
+    const double wx = p.wx[i] + half_dt * t.x * inv_i;
+    const double wy = p.wy[i] + half_dt * t.y * inv_i;
+    const double wz = p.wz[i] + half_dt * t.z * inv_i;
     e.kinetic +=
         0.5 * m * (vx * vx + vy * vy + vz * vz) + 0.5 * inertia * (wx * wx + wy * wy + wz * wz);
     e.gravitational -= m * (g.x * p.x[i] + g.y * p.y[i] + g.z * p.z[i]);

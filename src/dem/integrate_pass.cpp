@@ -8,6 +8,7 @@
 
 #include "kernels/integrate/leapfrog.hpp"
 #include "kernels/simd/lanes.hpp"
+#include "kernels/simd/records.hpp"
 #include "src/util/parallel.hpp"
 
 namespace pollen {
@@ -26,11 +27,14 @@ double integrate_span(ParticleStore& p, const Vec3<double>& g, double dt, std::s
     using T = decltype(lane.load(p.x.data()));
     const T zero(0.0);
     T inv_m(1.0), fx = zero, fy = zero, fz = zero;
+    Vec3<T> torque{zero, zero, zero};
     if constexpr (kContact || kFluid) inv_m = lane.load(p.inv_mass.data());
     if constexpr (kContact) {
-      fx = lane.load(p.fx.data());
-      fy = lane.load(p.fy.data());
-      fz = lane.load(p.fz.data());
+      Vec3<T> force;
+      simd::load_records(p.ft.data() + ParticleStore::kForceTorque * lane.i, force, torque);
+      fx = force.x;
+      fy = force.y;
+      fz = force.z;
     }
     if constexpr (kFluid) {  // contact + fluid force
       fx = fx + lane.load(p.ffx.data());
@@ -50,7 +54,7 @@ double integrate_span(ParticleStore& p, const Vec3<double>& g, double dt, std::s
     // starts at +0 and a sum that cancels rounds to +0), so a vector of particles with no
     // torque (most of a suspension) skips reading and writing w: 200 -> 152 B/particle.
     if constexpr (kContact) {
-      const T tx = lane.load(p.tx.data()), ty = lane.load(p.ty.data()), tz = lane.load(p.tz.data());
+      const T tx = torque.x, ty = torque.y, tz = torque.z;
       if (simd::any((tx != zero) | (ty != zero) | (tz != zero))) {
         const T inv_i = inverse_inertia(inv_m, lane.load(p.radius.data()));
         lane.store(p.wx.data(), kick(lane.load(p.wx.data()), tx, inv_i, zero, dt));

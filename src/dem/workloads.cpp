@@ -43,7 +43,7 @@ Workload make_bed(std::size_t n) {
   w.config.skin = 0.1 * d;  // a static bed needs little skin
   const double basis[4][3] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
   std::uint32_t id = 0;
-  w.particles.x.reserve(std::size_t(4) * m * m * kCellsHigh);
+  w.particles.reserve(std::size_t(4) * m * m * kCellsHigh);
   for (int k = 0; k < kCellsHigh; ++k)
     for (int j = 0; j < m; ++j)
       for (int i = 0; i < m; ++i)
@@ -71,7 +71,7 @@ Workload make_suspension(std::size_t n, std::uint64_t seed) {
   w.config.outer_skin = 3.0 * d;
   const double jitter = spacing - d;  // a centre anywhere in [r, spacing - r] of its lattice cell
   std::uint32_t id = 0;
-  w.particles.x.reserve(std::size_t(per_side) * per_side * per_side);
+  w.particles.reserve(std::size_t(per_side) * per_side * per_side);
   for (int k = 0; k < per_side; ++k)
     for (int j = 0; j < per_side; ++j)
       for (int i = 0; i < per_side; ++i) {

@@ -17,7 +17,7 @@ std::size_t ParticleStore::add(double px, double py, double pz, double r, double
 
 std::size_t ParticleStore::bytes() const {
   std::size_t b = 0;
-  const_cast<ParticleStore*>(this)->for_each_column([&b](const auto& c) {
+  const_cast<ParticleStore*>(this)->for_each_column([&b](const auto& c, std::size_t) {
     b += c.capacity() * sizeof(typename std::decay_t<decltype(c)>::value_type);
   });
   return b;

@@ -1,12 +1,16 @@
 #pragma once
 // Structure-of-arrays storage of spherical particles. One column per scalar component, so
-// that a kernel streams only the components it needs. Positions and velocities are double:
+// that a kernel streams only the components it needs; the exception is the contact force and
+// torque, which the contact sums write together: one record of six per particle
+// (kernels/simd/records.hpp). Positions and velocities are double:
 // static contact overlaps (~1e-10 m) must resolve in a 0.2 m box. Radius and inverse mass are
 // float: they are per-particle constants, exactly the float values stored, and every
 // computation with them is done in double.
 #include <cstdint>
 #include <vector>
 #include <xsimd/xsimd.hpp>
+
+#include "kernels/vec3.hpp"
 
 namespace pollen {
 
@@ -17,11 +21,11 @@ struct ParticleStore {
   Column<double> x, y, z;     // centre position        [m]
   Column<double> vx, vy, vz;  // velocity (half step)    [m/s]
   Column<double> wx, wy, wz;  // angular velocity        [rad/s]
-  Column<double> fx, fy, fz;  // contact force           [N]
-  Column<double> tx, ty, tz;  // contact torque          [N m]
-  Column<float> radius;       // [m]
-  Column<float> inv_mass;     // [1/kg]
-  Column<std::uint32_t> id;   // stable id, survives sorting and removal
+  // Contact force [N] and torque [N m] of particle i: ft[6 i + 0 .. 2] and ft[6 i + 3 .. 5].
+  Column<double> ft;
+  Column<float> radius;      // [m]
+  Column<float> inv_mass;    // [1/kg]
+  Column<std::uint32_t> id;  // stable id, survives sorting and removal
   // Fluid force (drag, CFD-DEM coupling), held constant between gas steps [N]. Float: it is
   // a smooth field's value, and the same float is summed into the gas (momentum balance).
   // Present only when `has_fluid_force`: a DEM-only run carries none of its 12 B/particle.
@@ -30,14 +34,25 @@ struct ParticleStore {
 
   std::size_t size() const { return x.size(); }
 
-  /// Visits every column, so that resizing and permuting cannot forget one.
+  static constexpr std::size_t kForceTorque = 6;  // values of ft per particle
+
+  /// Visits every column with its values per particle (1, or kForceTorque for ft), so that
+  /// resizing and saving cannot forget one.
   template <class F>
   void for_each_column(F&& f) {
-    for (auto* c : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz}) f(*c);
-    f(radius);
-    f(inv_mass);
-    f(id);
-    if (has_fluid_force) f(ffx), f(ffy), f(ffz);
+    for (auto* c : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz}) f(*c, std::size_t{1});
+    f(ft, kForceTorque);
+    f(radius, std::size_t{1});
+    f(inv_mass, std::size_t{1});
+    f(id, std::size_t{1});
+    if (has_fluid_force) f(ffx, std::size_t{1}), f(ffy, std::size_t{1}), f(ffz, std::size_t{1});
+  }
+  /// Particle i's contact force and torque.
+  Vec3<double> force(std::size_t i) const {
+    return {ft[kForceTorque * i], ft[kForceTorque * i + 1], ft[kForceTorque * i + 2]};
+  }
+  Vec3<double> torque(std::size_t i) const {
+    return {ft[kForceTorque * i + 3], ft[kForceTorque * i + 4], ft[kForceTorque * i + 5]};
   }
   /// The columns that carry state across a step (forces and torques are recomputed each step
   /// before use, so a reordering need not move them).
@@ -58,7 +73,13 @@ struct ParticleStore {
   }
 
   void resize(std::size_t n) {
-    for_each_column([n](auto& c) { c.resize(n); });
+    for_each_column([n](auto& c, std::size_t per) { c.resize(per * n); });
+  }
+
+  /// Room for n particles in every column, so that adding them one by one does not grow the
+  /// columns by doubling (which holds old and new copies at once).
+  void reserve(std::size_t n) {
+    for_each_column([n](auto& c, std::size_t per) { c.reserve(per * n); });
   }
 
   /// Appends a particle at rest-free state; returns its index. Ids are assigned by the caller.
