@@ -47,6 +47,9 @@ struct LinearSpringDashpot {
     double k_n, k_t, mu, clip;
     double two_zeta_sqrt_kn;  // eta_n = two_zeta_sqrt_kn * sqrt(m_eff)
     double tangential_damping;
+    // 1 / k_t, or 0 for k_t = 0 (no spring, nothing to store). Prepared here: computed in the
+    // law, the division shared the divider with the law's own square roots and divisions.
+    double inv_k_t;
   };
   static Coefficients prepare(const Params& p) {
     return {p.k_n,
@@ -54,7 +57,8 @@ struct LinearSpringDashpot {
             p.friction,
             p.clip_attraction ? 1.0 : 0.0,
             2.0 * damping_ratio(p.restitution) * std::sqrt(p.k_n),
-            p.tangential_damping};
+            p.tangential_damping,
+            p.k_t > 0.0 ? 1.0 / p.k_t : 0.0};
   }
 
   template <class T>
@@ -105,7 +109,7 @@ struct LinearSpringDashpot {
           simd::select(slips, f_t_max / simd::sqrt(simd::select(slips, f_t_len2, T(1.0))), T(1.0));
       f_t = scale * f_t;
     }
-    const T inv_k_t = T(c.k_t > 0.0 ? 1.0 / c.k_t : 0.0);  // k_t = 0: no spring, nothing to store
+    const T inv_k_t(c.inv_k_t);
     const Vec3<T> xi_slip = -(inv_k_t * (f_t + eta_t * v_t));
     xi.x = simd::select(in_contact, simd::select(slips, xi_slip.x, xi_t.x), zero);
     xi.y = simd::select(in_contact, simd::select(slips, xi_slip.y, xi_t.y), zero);
