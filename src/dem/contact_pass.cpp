@@ -21,7 +21,6 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
-#include <bit>
 #include <chrono>
 #include <limits>
 #include <type_traits>
@@ -664,7 +663,7 @@ double contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
       const auto zero_below = [&](std::uint32_t to) {
         to = std::min(to, e);
         if (to <= zeroed) return;
-        std::fill(p.ft.data() + simd::kRecord * zeroed, p.ft.data() + simd::kRecord * to, 0.0);
+        p.zero_force_torque(zeroed, to);
         zeroed = to;
       };
       if (!sparse) {
@@ -682,7 +681,7 @@ double contact_pass(ParticleStore& p, NeighbourList& nl, const BoxWalls& walls,
               __builtin_prefetch(ahead, 1);
               __builtin_prefetch(ahead + simd::kRecord - 1, 1);  // the record may span 2 lines
             }
-            std::fill_n(p.ft.data() + simd::kRecord * list[z], simd::kRecord, 0.0);
+            p.zero_force_torque(list[z]);
           }
         }
       }

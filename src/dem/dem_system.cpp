@@ -52,8 +52,7 @@ void DemSystem::refilter() {
     parallel_for(tbb::blocked_range<std::size_t>(0, list->size(), 1 << 12), [&](const auto& r) {
       for (std::size_t k = r.begin(); k != r.end(); ++k) {
         const std::uint32_t i = (*list)[k];
-        std::fill_n(m_p.ft.data() + ParticleStore::kForceTorque * i, ParticleStore::kForceTorque,
-                    0.0);
+        m_p.zero_force_torque(i);
       }
     });
   }
@@ -176,10 +175,8 @@ void DemSystem::rebuild() {
   // Forces are not permuted but zeroed: the contact pass writes only particles with partners
   // (see contact_pass.hpp), so a particle without any keeps this zero until the next build.
   m_p.ft.resize(ParticleStore::kForceTorque * n);
-  parallel_for(tbb::blocked_range<std::size_t>(0, n, 1 << 14), [&](const auto& r) {
-    std::fill(m_p.ft.begin() + ParticleStore::kForceTorque * r.begin(),
-              m_p.ft.begin() + ParticleStore::kForceTorque * r.end(), 0.0);
-  });
+  parallel_for(tbb::blocked_range<std::size_t>(0, n, 1 << 14),
+               [&](const auto& r) { m_p.zero_force_torque(r.begin(), r.end()); });
 
   std::swap(m_old_list, m_list);
   if (uses_candidates()) {

@@ -6,10 +6,12 @@
 // static contact overlaps (~1e-10 m) must resolve in a 0.2 m box. Radius and inverse mass are
 // float: they are per-particle constants, exactly the float values stored, and every
 // computation with them is done in double.
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 #include <xsimd/xsimd.hpp>
 
+#include "kernels/simd/records.hpp"
 #include "kernels/vec3.hpp"
 
 namespace pollen {
@@ -34,7 +36,7 @@ struct ParticleStore {
 
   std::size_t size() const { return x.size(); }
 
-  static constexpr std::size_t kForceTorque = 6;  // values of ft per particle
+  static constexpr std::size_t kForceTorque = simd::kRecord;  // values of ft per particle
 
   /// Visits every column with its values per particle (1, or kForceTorque for ft), so that
   /// resizing and saving cannot forget one.
@@ -53,6 +55,14 @@ struct ParticleStore {
   }
   Vec3<double> torque(std::size_t i) const {
     return {ft[kForceTorque * i + 3], ft[kForceTorque * i + 4], ft[kForceTorque * i + 5]};
+  }
+  /// Zero force and torque for particles [begin, end), or particle i (a fixed count: six
+  /// stores, where a range is a call to memset, 6 % of a suspension's step).
+  void zero_force_torque(std::size_t begin, std::size_t end) {
+    std::fill(ft.data() + kForceTorque * begin, ft.data() + kForceTorque * end, 0.0);
+  }
+  void zero_force_torque(std::size_t i) {
+    std::fill_n(ft.data() + kForceTorque * i, kForceTorque, 0.0);
   }
   /// The columns that carry state across a step (forces and torques are recomputed each step
   /// before use, so a reordering need not move them).
