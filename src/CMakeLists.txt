@@ -9,6 +9,7 @@ add_library(pollen_case STATIC
   io/toml_characters.cpp
   io/dem_case.cpp
   io/gas_case.cpp
+  gas/graded_axis.cpp
   io/boundaries_case.cpp
   io/probes_case.cpp
   io/coupled_case.cpp

@@ -61,7 +61,7 @@ void CoupledSystem::add_lift_and_torque(std::size_t i, const double (&slip)[3],
   ParticleStore& p = m_dem->particles();
   const auto c = cell_of(g, p.x[i], p.y[i], p.z[i]);
   double grad[3][3];
-  gas::cell_velocity_gradient(g, f, g.index(c[0], c[1], c[2]), grad);
+  gas::cell_velocity_gradient(g, f, c, g.index(c[0], c[1], c[2]), grad);
   if (m_settings.gas_velocity == GasVelocityAtParticle::wall_law) {
     const std::array<double, 3> x{p.x[i], p.y[i], p.z[i]};
     for (int n = 0; n < 3; ++n) {

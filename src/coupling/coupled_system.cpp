@@ -352,7 +352,7 @@ std::array<double, 3> CoupledSystem::fluid_force_on_particles() const {
 
 std::array<double, 3> CoupledSystem::interphase_force_on_gas() const {
   const gas::GasFields& f = m_gas->fields();
-  const double volume = m_gas->grid().cell_volume();
+  const double volume = m_gas->grid().uniform_cell_volume();
   std::array<double, 3> s{};
   // Every face, boundary faces included (their share is held by the boundary's pressure);
   // outside the stencils K and E are zero.

@@ -82,7 +82,7 @@ void ParticleDeposit::drag_on_faces(const gas::Grid& g, const ParticleStore& p,
                                     const std::array<Column<float>, 3>* factor) {
   const std::size_t cells = g.padded_size();
   m_chunk_sums.assign(kChunks * 6 * cells, 0.0);
-  const double inv_volume = 1.0 / g.cell_volume();
+  const double inv_volume = 1.0 / g.uniform_cell_volume();
   for_each_chunk(p.size(), [&](std::size_t chunk, std::size_t begin, std::size_t end) {
     double* sums = m_chunk_sums.data() + chunk * 6 * cells;
     const double* v[3] = {p.vx.data(), p.vy.data(), p.vz.data()};

@@ -31,7 +31,7 @@ constexpr double kOverlapTolerance = 1e-12;
 // an exact floating-point difference (the operands lie within a factor 2 of each other,
 // Sterbenz's lemma), and the widths of a patch sum to hi - lo without a rounding error.
 double edge(const Grid& g, int axis, int i) {
-  return i == g.cells[axis] ? g.size[axis] : i * g.spacing(axis);
+  return g.face(axis, i);
 }
 
 void check_patch(const Grid& g, const Patch& p) {
@@ -106,7 +106,7 @@ void check_no_overlap(const Grid& grid, const std::vector<Patch>& patches) {
       const auto axes = tangential_axes(p.face);
       const double wa = std::min(p.hi[0], q.hi[0]) - std::max(p.lo[0], q.lo[0]);
       const double wb = std::min(p.hi[1], q.hi[1]) - std::max(p.lo[1], q.lo[1]);
-      const double cell_area = grid.spacing(axes[0]) * grid.spacing(axes[1]);
+      const double cell_area = grid.smallest_spacing(axes[0]) * grid.smallest_spacing(axes[1]);
       if (wa > 0.0 && wb > 0.0 && wa * wb > kOverlapTolerance * cell_area)
         throw PatchError(p.name, fmt::format("overlaps patch '{}' on face {} ({:.6g} m^2)", q.name,
                                              face_name(p.face), wa * wb));
@@ -119,25 +119,38 @@ void check_no_overlap(const Grid& grid, const std::vector<Patch>& patches) {
 PatchFaces cover_faces(const Grid& grid, const Patch& p, FaceOpenings& o) {
   PatchFaces pf;
   const auto axes = tangential_axes(p.face);
-  const double da = grid.spacing(axes[0]);
-  const double db = grid.spacing(axes[1]);
-  // Candidate cell range; the overlap widths below decide exactly, the floor/ceil only
-  // bound the loop (widened by one cell against rounding in the division).
-  const int a0 = std::max(0, static_cast<int>(std::floor(p.lo[0] / da)) - 1);
-  const int a1 = std::min(o.n_a - 1, static_cast<int>(std::floor(p.hi[0] / da)) + 1);
-  const int b0 = std::max(0, static_cast<int>(std::floor(p.lo[1] / db)) - 1);
-  const int b1 = std::min(o.n_b - 1, static_cast<int>(std::floor(p.hi[1] / db)) + 1);
+  // Candidate cell range; the overlap widths below decide exactly, the range only bounds the
+  // loop (widened by one cell against rounding in the division of a uniform axis).
+  auto first_cell = [&](int axis, double x, int n) {
+    if (!grid.graded(axis))
+      return std::max(0, static_cast<int>(std::floor(x / grid.spacing(axis))) - 1);
+    const auto& f = grid.faces[axis];
+    const int c = static_cast<int>(std::upper_bound(f.begin(), f.end(), x) - f.begin()) - 1;
+    return std::clamp(c - 1, 0, n - 1);
+  };
+  auto last_cell = [&](int axis, double x, int n) {
+    if (!grid.graded(axis))
+      return std::min(n - 1, static_cast<int>(std::floor(x / grid.spacing(axis))) + 1);
+    const auto& f = grid.faces[axis];
+    const int c = static_cast<int>(std::lower_bound(f.begin(), f.end(), x) - f.begin());
+    return std::clamp(c, 0, n - 1);
+  };
+  const int a0 = first_cell(axes[0], p.lo[0], o.n_a), a1 = last_cell(axes[0], p.hi[0], o.n_a);
+  const int b0 = first_cell(axes[1], p.lo[1], o.n_b), b1 = last_cell(axes[1], p.hi[1], o.n_b);
   const double k_in = p.kind == PatchKind::inlet ? inlet_k(p) : 0.0;
   const double eps_in = p.kind == PatchKind::inlet ? inlet_epsilon(p) : 0.0;
   for (int ib = b0; ib <= b1; ++ib) {
     const double lo_b = edge(grid, axes[1], ib), hi_b = edge(grid, axes[1], ib + 1);
+    const double db = grid.width(axes[1], ib + 1);
     const double wb = std::min(p.hi[1], hi_b) - std::max(p.lo[1], lo_b);
     if (!(wb > 0.0)) continue;
     for (int ia = a0; ia <= a1; ++ia) {
       const double lo_a = edge(grid, axes[0], ia), hi_a = edge(grid, axes[0], ia + 1);
+      const double da = grid.width(axes[0], ia + 1);
       const double wa = std::min(p.hi[0], hi_a) - std::max(p.lo[0], lo_a);
       if (!(wa > 0.0)) continue;
-      // Over the nominal face-cell area da x db, the area the solver's fluxes use: then
+      // Over the face-cell area da x db the solver's fluxes use (on a graded axis the
+      // difference of its face coordinates, on a uniform one the nominal spacing): then
       // sum(fraction x da x db) is the patch area and the inflow rate is exact. (A fully
       // covered cell may read 1 +- a few 1e-15, as its float edges are not exactly da apart.)
       const double frac = (wa / da) * (wb / db);

@@ -85,7 +85,6 @@ void GasSolver::update_outlet_velocities() {
     const int a = side.axis;
     Field& u = m_f.velocity(a);
     const FaceOpenings& o = side.openings;
-    const double area = g.cell_volume() / g.spacing(a);
     const int adjacent = side.is_max ? g.cells[a] - 1 : 1;  // first interior face
     const double out = side.is_max ? 1.0 : -1.0;            // sign of a velocity out of the box
     for_each_boundary_face(side, [&](const BoundaryFace& f) {
@@ -99,6 +98,7 @@ void GasSolver::update_outlet_velocities() {
           outlet_modified_pressure(side.face, f.ia, f.ib, o.outlet_pressure[at] / f_out);
       // SIMPLE d with the a_p of the adjacent interior momentum node; twice the void
       // fraction as the pressure difference acts over half a cell.
+      const double area = g.boundary_face_area(a, f.ia, f.ib);
       const double a_p = g.cells[a] > 1 ? m_momentum[a].a_p[ni] : 0.0;
       const double d_open = a_p > 0.0 ? simple_d(2.0 * m_f.void_fraction[ci], area, a_p) : 0.0;
       const double u_open = (g.cells[a] > 1 ? u[ni] : 0.0) + out * d_open * (m_f.p[ci] - p_out);
@@ -125,8 +125,8 @@ double GasSolver::outlet_modified_pressure(Face face, int ia, int ib, double pre
   const auto t = tangential_axes(face);
   std::array<double, 3> x{};
   x[face_axis(face)] = face_is_max(face) ? g.size[face_axis(face)] : 0.0;
-  x[t[0]] = (ia + 0.5) * g.spacing(t[0]);
-  x[t[1]] = (ib + 0.5) * g.spacing(t[1]);
+  x[t[0]] = g.centre(t[0], ia + 1);
+  x[t[1]] = g.centre(t[1], ib + 1);
   const auto a = m_settings.frame_acceleration.at(m_time);
   return pressure + m_settings.density * (a[0] * x[0] + a[1] * x[1] + a[2] * x[2]);
 }
@@ -138,7 +138,7 @@ Field GasSolver::static_pressure() const {
   for (int k = 0; k <= g.nz() + 1; ++k)
     for (int j = 0; j <= g.ny() + 1; ++j)
       for (int i = 0; i <= g.nx() + 1; ++i) {
-        const double x = (i - 0.5) * g.dx(), y = (j - 0.5) * g.dy(), z = (k - 0.5) * g.dz();
+        const double x = g.centre(0, i), y = g.centre(1, j), z = g.centre(2, k);
         p[g.index(i, j, k)] += m_settings.density * (b[0] * x + b[1] * y + b[2] * z);
       }
   return p;

@@ -17,11 +17,11 @@ void GasSolver::compute_mass_fluxes() {
   const double rho = m_settings.density;
   for (int a = 0; a < 3; ++a) {
     const std::size_t s = g.stride(a);
-    const double area = g.cell_volume() / g.spacing(a);
     const Field& u = m_f.velocity(a);
     const Field& eps = m_f.void_fraction;
     Field& flux = m_mass_flux[a];
     for_each_cell(g, [&](const Cell& c, std::size_t i) {
+      const double area = g.face_area(a, c[0], c[1], c[2]);
       flux[i] = face_mass_flux(rho, eps[i], eps[i + s], u[i], area);
       if (c[a] == 1) flux[i - s] = face_mass_flux(rho, eps[i - s], eps[i], u[i - s], area);
     });
@@ -30,11 +30,14 @@ void GasSolver::compute_mass_fluxes() {
 
 // Momentum (finite volume on the staggered control volume of component `axis`; Versteeg &
 // Malalasekera 2007, Secs. 5.6 and 6.3). Convection: upwind + deferred correction to central.
+// The control volume of the face between cells c and c + e_a spans the centres of the two
+// cells along a (gap) and cell c across; on graded axes its neighbours lie a cell width
+// (along a) or a centre gap (across) away, and face values are the means of the two cells
+// (eps, the fluxes split over the half cells: exact for the fluxes, whose halves add).
 void GasSolver::assemble_momentum(int a, double dt) {
   const Grid& g = m_grid;
   const GasSettings& set = m_settings;
   const double rho = set.density, nu = set.viscosity / set.density;
-  const double vol = g.cell_volume();
   const std::size_t sa = g.stride(a);
   const Field& u = m_f.velocity(a);
   const Field& u_old = m_old.velocity(a);
@@ -57,11 +60,18 @@ void GasSolver::assemble_momentum(int a, double dt) {
       return;
     }
     const double eps_f = 0.5 * (eps[i] + eps[i + sa]);
+    double extent[3];  // of the control volume along each axis
+    for (int d = 0; d < 3; ++d) extent[d] = d == a ? g.gap(a, c[a]) : g.width(d, c[d]);
+    const double vol = extent[0] * extent[1] * extent[2];
     double a_p = 0.0, b = 0.0, net_out = 0.0, sum_nb = 0.0;
     for (int d = 0; d < 3; ++d) {
       const std::size_t sd = g.stride(d);
-      const double area = vol / g.spacing(d);
-      const double h = g.spacing(d);
+      const double area = d == 0   ? extent[1] * extent[2]
+                          : d == 1 ? extent[0] * extent[2]
+                                   : extent[0] * extent[1];
+      // Node distances to the plus and minus neighbours (to the wall: half a cell).
+      const double h_plus = d == a ? g.width(a, c[a] + 1) : g.gap(d, c[d]);
+      const double h_minus = d == a ? g.width(a, c[a]) : g.gap(d, c[d] - 1);
       const Field& flux = m_mass_flux[d];
       // Outward mass fluxes through the plus and minus faces of the control volume.
       double f_plus, f_minus, gam_plus, gam_minus;
@@ -85,6 +95,7 @@ void GasSolver::assemble_momentum(int a, double dt) {
       for (int side = 0; side < 2; ++side) {
         const double f_out = side == 1 ? f_plus : f_minus;
         const double gam = side == 1 ? gam_plus : gam_minus;
+        const double h = side == 1 ? h_plus : h_minus;
         const bool on_boundary = d != a && c[d] == (side == 1 ? g.cells[d] : 1);
         if (!on_boundary) {
           const std::size_t j = side == 1 ? i + sd : i - sd;
@@ -111,12 +122,13 @@ void GasSolver::assemble_momentum(int a, double dt) {
         const double f_wall = std::max(0.0, 1.0 - f_in - f_outlet);
         const double f_stress = (wall.kind == WallKind::slip ? 0.0 : f_wall) + f_in;
         const double u_wall = wall.kind == WallKind::moving ? wall.velocity[a] : 0.0;
+        const double y_wall = 0.5 * g.width(d, c[d]);  // node to wall
         double gam_wall = gam;
         if (turbulent) {
           const double k_p = 0.5 * (m_f.k[i] + m_f.k[i + sa]);
-          gam_wall = rho * eps_f * wall_viscosity(nu, k_p, 0.5 * h, set.k_eps);
+          gam_wall = rho * eps_f * wall_viscosity(nu, k_p, y_wall, set.k_eps);
         }
-        const double d_wall = diffusion_conductance(2.0 * gam_wall, area, h);  // over h / 2
+        const double d_wall = diffusion_conductance(gam_wall, area, y_wall);
         const double coeff = f_stress * d_wall + upwind_inflow(f_out);
         a_p += coeff;
         b += (wall.kind == WallKind::moving ? f_wall : 0.0) * d_wall * u_wall;
@@ -129,7 +141,8 @@ void GasSolver::assemble_momentum(int a, double dt) {
       b += a_time * u_old[i];
     }
     a_p += a_time;
-    b += eps_f * (vol / g.spacing(a)) * (p[i] - p[i + sa]);  // -eps grad p
+    const double area_a = g.face_area(a, c[0], c[1], c[2]);
+    b += eps_f * area_a * (p[i] - p[i + sa]);  // -eps grad p
     // Interphase force on the gas, implicit in u (stable for any gas step, however short the
     // gas's own drag response time rho eps / K). The share on a boundary face (the half
     // control volume against a wall or inlet) is held by the boundary's pressure, as the
@@ -139,7 +152,6 @@ void GasSolver::assemble_momentum(int a, double dt) {
     const RelaxedDiagonal relaxed = under_relax(a_p, b, u[i], alpha);
     sys.a_p[i] = relaxed.a_p;
     sys.b[i] = relaxed.b;
-    const double area_a = vol / g.spacing(a);
     m_d[a][i] = set.simplec ? simplec_d(eps_f, area_a, relaxed.a_p, sum_nb)
                             : simple_d(eps_f, area_a, relaxed.a_p);
   });

@@ -14,7 +14,6 @@ namespace pollen::gas {
 double GasSolver::solve_pressure_correction(double dt, int& sweeps) {
   const Grid& g = m_grid;
   const double rho = m_settings.density;
-  const double vol = g.cell_volume();
   SevenPointSystem& sys = m_pressure;
   Field* nb[3][2] = {{&sys.a_w, &sys.a_e}, {&sys.a_s, &sys.a_n}, {&sys.a_b, &sys.a_t}};
   const Field& eps = m_f.void_fraction;
@@ -23,7 +22,7 @@ double GasSolver::solve_pressure_correction(double dt, int& sweeps) {
     double a_p = 0.0, imbalance = 0.0;
     for (int d = 0; d < 3; ++d) {
       const std::size_t sd = g.stride(d);
-      const double area = vol / g.spacing(d);
+      const double area = g.face_area(d, c[0], c[1], c[2]);
       imbalance += m_mass_flux[d][i] - m_mass_flux[d][i - sd];
       // Plus face i, minus face i - sd. Interior faces couple to the neighbour; boundary
       // faces only where open to an outlet (p' = 0 outside, stored d of the open part).
@@ -36,7 +35,7 @@ double GasSolver::solve_pressure_correction(double dt, int& sweeps) {
       (*nb[d][0])[i] = minus_boundary ? 0.0 : minus;
       a_p += plus + minus;  // boundary faces: d is 0 on walls and inlets
     }
-    if (dt > 0.0) imbalance += rho * (eps[i] - eps_old[i]) * vol / dt;
+    if (dt > 0.0) imbalance += rho * (eps[i] - eps_old[i]) * g.cell_volume(c[0], c[1], c[2]) / dt;
     sys.a_p[i] = a_p > 0.0 ? a_p : 1.0;
     sys.b[i] = -imbalance;
   });

@@ -36,9 +36,10 @@ GasSolver::GasSolver(const Grid& grid, const GasSettings& settings, Boundaries b
   double inflow = 0.0, wall_speed = 0.0;
   for (int f = 0; f < 6; ++f) {
     const auto& o = m_bc.openings[f];
-    const auto t = tangential_axes(static_cast<Face>(f));
-    const double area = grid.spacing(t[0]) * grid.spacing(t[1]);
-    for (double v : o.inflow_velocity) inflow += v * area;
+    for (int ib = 0; ib < o.n_b; ++ib)
+      for (int ia = 0; ia < o.n_a; ++ia)
+        inflow += o.inflow_velocity[o.at(ia, ib)] *
+                  grid.boundary_face_area(face_axis(static_cast<Face>(f)), ia, ib);
     for (double fo : o.outlet_fraction) m_has_outlet = m_has_outlet || fo > 0.0;
     for (double v : m_bc.walls[f].velocity) wall_speed = std::max(wall_speed, std::abs(v));
   }
@@ -86,11 +87,11 @@ void for_each_patch_face(const Grid& g, const Boundaries& bc, const GasFields& f
   const Patch& p = bc.patches.at(patch);
   const PatchFaces& pf = bc.patch_faces.at(patch);
   const BoxFace side = box_face(g, bc, p.face);
-  const double area = g.spacing(side.t[0]) * g.spacing(side.t[1]);
   const double out = -side.into;
   const Field& u = fields.velocity(side.axis);
   const FaceOpenings& o = side.openings;
   for (std::size_t n = 0; n < pf.fraction.size(); ++n) {
+    const double area = g.boundary_face_area(side.axis, pf.a[n], pf.b[n]);
     if (p.kind == PatchKind::inlet) {
       body(pf.fraction[n], area, -p.speed);
       continue;
@@ -138,7 +139,7 @@ double GasSolver::kinetic_energy() const {
           const double uc = 0.5 * (u[c] + u[c - g.stride(d)]);
           u2 += uc * uc;
         }
-        e += 0.5 * m_settings.density * m_f.void_fraction[c] * u2 * g.cell_volume();
+        e += 0.5 * m_settings.density * m_f.void_fraction[c] * u2 * g.cell_volume(i, j, k);
       }
   return e;
 }
@@ -155,7 +156,7 @@ double GasSolver::max_cell_divergence() const {
           const std::size_t s = g.stride(d);
           const Field& u = m_f.velocity(d);
           const Field& e = m_f.void_fraction;
-          const double area = g.cell_volume() / g.spacing(d);
+          const double area = g.face_area(d, i, j, k);
           div += (0.5 * (e[c] + e[c + s]) * u[c] - 0.5 * (e[c] + e[c - s]) * u[c - s]) * area;
         }
         worst = std::max(worst, std::abs(div));

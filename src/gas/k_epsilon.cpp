@@ -29,7 +29,11 @@ KEpsilonModel::KEpsilonModel(const Grid& g, const Boundaries& bc)
       const std::size_t i = f.at_layer(side.inner);
       if (slot[i] < 0) {
         slot[i] = static_cast<int>(m_wall_cells.size());
-        m_wall_cells.push_back({i, {}, 0.0});
+        std::array<int, 3> cell{};
+        cell[side.axis] = side.inner;
+        cell[side.t[0]] = f.ia + 1;
+        cell[side.t[1]] = f.ib + 1;
+        m_wall_cells.push_back({i, cell, {}, 0.0});
       }
       m_wall_cells[static_cast<std::size_t>(slot[i])].fraction[2 * side.axis + side.is_max] = fw;
     });
@@ -45,10 +49,9 @@ void KEpsilonModel::compute_production(const Grid& g, const GasSettings& set, co
                                        const GasFields& f) {
   const KEpsilonConstants& c = set.k_eps;
   const double nu = set.viscosity / set.density;
-  const double h[3] = {g.dx(), g.dy(), g.dz()};
-  for_each_cell(g, [&](const Cell&, std::size_t i) {
+  for_each_cell(g, [&](const Cell& cell, std::size_t i) {
     double grad[3][3];  // grad[a][d] = d u_a / d x_d (velocity_gradient.hpp)
-    cell_velocity_gradient(g, f, i, grad);
+    cell_velocity_gradient(g, f, cell, i, grad);
     m_production[i] = set.kato_launder
                           ? kato_launder_production_per_mass(f.nu_t[i], strain_rate_invariant(grad),
                                                              rotation_rate_invariant(grad))
@@ -66,7 +69,7 @@ void KEpsilonModel::compute_production(const Grid& g, const GasSettings& set, co
         for (int side = 0; side < 2; ++side) {
           const double fw = w.fraction[2 * d + side];
           if (fw <= 0.0) continue;
-          const double y = 0.5 * h[d];
+          const double y = 0.5 * g.width(d, w.cell[d]);
           double u_t2 = 0.0;  // tangential speed squared, relative to the wall
           const WallCondition& wall =
               bc.walls[static_cast<int>(side == 1 ? max_face(d) : min_face(d))];
@@ -91,8 +94,6 @@ double KEpsilonModel::transport(const Grid& g, const GasSettings& set, const Bou
                                 const std::array<Field, 3>& mass_flux, double dt, bool is_k) {
   const KEpsilonConstants& c = set.k_eps;
   const double rho = set.density, nu = set.viscosity / set.density;
-  const double vol = g.cell_volume();
-  const double h[3] = {g.dx(), g.dy(), g.dz()};
   const double sigma = is_k ? c.sigma_k : c.sigma_eps;
   const double alpha = set.relax_turbulence;
   SevenPointSystem& sys = m_system;
@@ -106,9 +107,10 @@ double KEpsilonModel::transport(const Grid& g, const GasSettings& set, const Bou
       return;
     }
     double a_p = 0.0, b = 0.0, net_out = 0.0;
+    const double vol = g.cell_volume(cell[0], cell[1], cell[2]);
     for (int d = 0; d < 3; ++d) {
       const std::size_t sd = g.stride(d);
-      const double area = vol / h[d];
+      const double area = g.face_area(d, cell[0], cell[1], cell[2]);
       const Field& flux = mass_flux[d];
       for (int side = 0; side < 2; ++side) {
         const std::size_t j = side == 1 ? i + sd : i - sd;
@@ -119,7 +121,8 @@ double KEpsilonModel::transport(const Grid& g, const GasSettings& set, const Bou
             (eps_g * (nu + f.nu_t[i] / sigma) + f.void_fraction[j] * (nu + f.nu_t[j] / sigma));
         const bool boundary = cell[d] == (side == 1 ? g.cells[d] : 1);
         if (!boundary) {
-          const double coeff = face_coefficient(gam, area, h[d], f_out);
+          const double h = side == 1 ? g.gap(d, cell[d]) : g.gap(d, cell[d] - 1);
+          const double coeff = face_coefficient(gam, area, h, f_out);
           (*nb[d][side])[i] = coeff;
           a_p += coeff;
           continue;
@@ -135,7 +138,7 @@ double KEpsilonModel::transport(const Grid& g, const GasSettings& set, const Bou
         if (f_in > 0.0) {
           const double value = (is_k ? o.inlet_k[at] : o.inlet_epsilon[at]) / f_in;
           // Diffusion over h / 2 of the inlet part f_in of the face.
-          const double coeff = face_coefficient(f_in * 2.0 * gam, area, h[d], f_out);
+          const double coeff = face_coefficient(f_in * 2.0 * gam, area, g.width(d, cell[d]), f_out);
           a_p += coeff;
           b += coeff * value;
         }

@@ -43,6 +43,7 @@ class KEpsilonModel {
   // which is > 0.
   struct WallCell {
     std::size_t index;
+    std::array<int, 3> cell;  // (i, j, k)
     std::array<double, 6> fraction{};
     double share = 0.0;
   };

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "kernels/grid/trilinear.hpp"
+#include "src/gas/grid_lattice.hpp"
 #include "src/util/write_text.hpp"
 
 namespace pollen::gas {
@@ -23,9 +24,7 @@ std::array<double, 3> ProbeLine::point(int i) const {
 
 SampleStencil sample_stencil(const Grid& grid, int staggered_axis, std::array<double, 3> point) {
   trilinear::LatticeAxis axis[3];
-  for (int a = 0; a < 3; ++a)
-    axis[a] = trilinear::lattice_axis(point[a], grid.spacing(a), grid.size[a], grid.cells[a],
-                                      a == staggered_axis);
+  for (int a = 0; a < 3; ++a) axis[a] = lattice_axis(grid, a, point[a], a == staggered_axis);
   SampleStencil st;
   for (int c = 0; c < 8; ++c) {
     const int di = c & 1, dj = (c >> 1) & 1, dk = (c >> 2) & 1;

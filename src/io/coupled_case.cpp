@@ -111,6 +111,13 @@ CoupledCase read_coupled_case(CaseFile& f) {
   CoupledCase c;
   c.dem = read_dem_case(f);
   c.gas = gas::read_gas_case(f);
+  // Graded cells (grid.grading) reach the gas solver and its probes; the particle coupling
+  // (cell lookup, deposits, the stencils of the seen velocity) and the field output still
+  // assume uniform cells, so a coupled case refuses them rather than run on wrong weights.
+  if (!c.gas.grid.uniform())
+    f.fail("grid.grading",
+           "graded cells are supported for gas-only cases (no [particles]); a coupled case "
+           "needs uniform cells in this version");
   // One box for both phases: the gas grid spans [0, grid.size], so must the particles' box.
   for (int a = 0; a < 3; ++a) {
     if (c.dem.config.box.lo[a] != 0.0)

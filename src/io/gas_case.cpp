@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "kernels/gas/sor_omega.hpp"
+#include "src/gas/graded_axis.hpp"
 #include "src/io/boundaries_case.hpp"
 #include "src/io/probes_case.hpp"
 
@@ -37,6 +38,37 @@ Grid read_grid(CaseFile& f) {
     if (!(size[a] > 0.0)) f.fail("grid.size", "box edge lengths must be positive [m]");
     g.size[a] = size[a];
   }
+  // [grid.grading.x|y|z]: cells graded towards that axis's walls (src/gas/graded_axis.hpp);
+  // grid.cells then sets the spacing away from the walls.
+  for (int a = 0; a < 3; ++a) {
+    const std::string table = std::string("grid.grading.") + "xyz"[a];
+    if (!f.has(table)) continue;
+    const double h_core = g.size[a] / g.cells[a];
+    AxisGrading grading;
+    grading.first_cell = f.number(table + ".first_cell", std::nullopt, 0.0, 1e308);
+    if (!(grading.first_cell > 0.0 && grading.first_cell < h_core))
+      f.fail(table + ".first_cell",
+             fmt::format("must lie in (0, {}) m, below the spacing grid.size / grid.cells of "
+                         "the cells it grades towards",
+                         h_core));
+    grading.growth = f.number(table + ".growth", 1.2, 1.0, 2.0);
+    if (!(grading.growth > 1.0))
+      f.fail(table + ".growth", "must exceed 1 (the ratio of neighbouring cells), at most 2");
+    const std::string walls = f.choice<std::string>(
+        table + ".walls", "both", {{"both", "both"}, {"min", "min"}, {"max", "max"}});
+    grading.at_min = walls != "max";
+    grading.at_max = walls != "min";
+    g.faces[a] = graded_faces(g.size[a], g.cells[a], grading);
+    const int n = static_cast<int>(g.faces[a].size()) - 1;
+    if (n > kMaxCellsPerAxis)
+      f.fail(table + ".first_cell", fmt::format("grades axis {} into {} cells, more than the {} "
+                                                "this solver takes along an axis",
+                                                "xyz"[a], n, kMaxCellsPerAxis));
+    g.cells[a] = n;
+  }
+  if (g.interior_cells() > kMaxCells)
+    f.fail("grid.grading", fmt::format("{} cells in all, more than the {} this solver takes",
+                                       g.interior_cells(), kMaxCells));
   return g;
 }
 
