@@ -59,6 +59,7 @@ add_library(pollen_core STATIC
   gas/gas_pressure_correction.cpp
   gas/gas_advance.cpp
   gas/k_epsilon.cpp
+  gas/line_sor.cpp
   util/write_text.cpp
   coupling/particle_deposit.cpp
   coupling/coupled_system.cpp

@@ -60,6 +60,7 @@ pollen_test(test_gas_boundaries LABEL gas SOURCES unit/test_gas_boundaries.cpp)
 pollen_test(test_gas_sor LABEL gas SOURCES unit/test_red_black_sor.cpp)
 pollen_test(test_gas_verification LABEL gas SOURCES
   verification/test_gas_turbulence.cpp
+  verification/test_gas_graded.cpp
   verification/test_gas_steps.cpp)
 # The converged flows (cavity at 128 x 128, duct, the paper box).
 pollen_test(test_gas_long LABEL gas long SOURCES

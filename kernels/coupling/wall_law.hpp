@@ -23,44 +23,12 @@
 #include <cstddef>
 #include <vector>
 
+#include "kernels/gas/spalding.hpp"
+
 namespace pollen::coupling {
 
-/// Spalding's y+(u+) for a given u+ >= 0 (the closed form above).
-inline double spalding_y_plus(double u_plus, double kappa, double e_wall) {
-  const double ku = kappa * u_plus;
-  return u_plus + (std::exp(ku) - 1.0 - ku - 0.5 * ku * ku - ku * ku * ku / 6.0) / e_wall;
-}
-
-/// Spalding's u+(y+), the inverse of spalding_y_plus for y+ >= 0: Newton's method kept inside
-/// a bracket [lo, hi] of the root (bisection where a step would leave it). y+(u+) is
-/// increasing and convex and u+ <= y+ always; for y+ > 1 the tighter upper bound
-/// (ln(E y+) + 1) / kappa (where the exponential term alone is e y+) is taken when it holds,
-/// so that e^(kappa u+) cannot overflow. The start is the two-layer wall function's
-/// min(y+, ln(E y+) / kappa). Converged to a relative 1e-11 in u+ (the factor it makes is
-/// stored as a float): 2 iterations in the sublayer, at most 6 in the buffer and log layers.
-inline double spalding_u_plus(double y_plus, double kappa, double e_wall) {
-  if (!(y_plus > 0.0)) return 0.0;
-  double lo = 0.0, hi = y_plus, u = y_plus;
-  if (y_plus > 1.0) {
-    const double log_bound = (std::log(e_wall * y_plus) + 1.0) / kappa;
-    if (log_bound < hi && spalding_y_plus(log_bound, kappa, e_wall) >= y_plus) hi = log_bound;
-    u = std::min(hi, std::log(e_wall * y_plus) / kappa);
-  }
-  for (int it = 0; it < 100; ++it) {
-    const double g = spalding_y_plus(u, kappa, e_wall) - y_plus;
-    if (g > 0.0)
-      hi = u;
-    else
-      lo = u;
-    const double ku = kappa * u;
-    const double slope = 1.0 + kappa * (std::exp(ku) - 1.0 - ku - 0.5 * ku * ku) / e_wall;
-    double next = u - g / slope;
-    if (!(next >= lo && next <= hi)) next = 0.5 * (lo + hi);  // a NaN step bisects too
-    if (std::abs(next - u) <= 1e-11 * u) return next;
-    u = next;
-  }
-  return u;
-}
+using gas::spalding_u_plus;  // kernels/gas/spalding.hpp
+using gas::spalding_y_plus;
 
 /// Spalding's u+(y+) and its slope du+/dy+ from a table in s = ln y+, for the per-particle
 /// factors (a Newton inversion per particle and wall was most of the option's cost): nodes

@@ -13,10 +13,7 @@ void GasSolver::update_eddy_viscosity() {
     std::fill(m_f.nu_t.begin(), m_f.nu_t.end(), 0.0);
     return;
   }
-  const double c_mu = m_settings.k_eps.c_mu;
-  for_each_cell(m_grid, [&](const Cell&, std::size_t i) {
-    m_f.nu_t[i] = eddy_viscosity(m_f.k[i], m_f.epsilon[i], c_mu);
-  });
+  m_k_epsilon.update_eddy_viscosity(m_grid, m_settings, m_f);
 }
 
 StepReport GasSolver::outer_iteration(double dt) {

@@ -3,8 +3,10 @@
 // with kernels/gas/simple.hpp. Convection: upwind plus a deferred correction towards central
 // differences. The assembly also leaves the d coefficients of the pressure correction.
 #include <algorithm>
+#include <cmath>
 
 #include "kernels/gas/simple.hpp"
+#include "kernels/gas/two_layer.hpp"
 #include "kernels/gas/wall_functions.hpp"
 #include "src/gas/cell_loops.hpp"
 #include "src/gas/gas_solver.hpp"
@@ -124,7 +126,18 @@ void GasSolver::assemble_momentum(int a, double dt) {
         const double u_wall = wall.kind == WallKind::moving ? wall.velocity[a] : 0.0;
         const double y_wall = 0.5 * g.width(d, c[d]);  // node to wall
         double gam_wall = gam;
-        if (turbulent) {
+        if (turbulent && set.wall_treatment == WallTreatment::two_layer) {
+          // The tangential speed at the node: its own component and the mean of the four
+          // faces of the third axis around it.
+          const int b3 = 3 - a - d;
+          const Field& ub = m_f.velocity(b3);
+          const std::size_t sb = g.stride(b3);
+          const double u_b = 0.25 * (ub[i] + ub[i - sb] + ub[i + sa] + ub[i + sa - sb]) -
+                             (wall.kind == WallKind::moving ? wall.velocity[b3] : 0.0);
+          const double u_a = u[i] - u_wall;
+          const double u_t = std::sqrt(u_a * u_a + u_b * u_b);
+          gam_wall = rho * eps_f * spalding_wall_viscosity(nu, u_t, y_wall, set.k_eps);
+        } else if (turbulent) {
           const double k_p = 0.5 * (m_f.k[i] + m_f.k[i + sa]);
           gam_wall = rho * eps_f * wall_viscosity(nu, k_p, y_wall, set.k_eps);
         }

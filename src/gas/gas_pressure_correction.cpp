@@ -6,6 +6,7 @@
 #include "kernels/gas/simple.hpp"
 #include "src/gas/cell_loops.hpp"
 #include "src/gas/gas_solver.hpp"
+#include "src/gas/line_sor.hpp"
 
 namespace pollen::gas {
 
@@ -99,6 +100,8 @@ SorResult GasSolver::solve_pressure_system() {
            (sys.a_e[i] + sys.a_w[i] + sys.a_n[i] + sys.a_s[i] + sys.a_t[i] + sys.a_b[i]);
   });
   const SorSettings& set = m_settings.pressure_sor;
+  // Graded axes: relaxed by lines along them (src/gas/line_sor.hpp), point SOR elsewhere.
+  const std::array<bool, 3> line_axes{g.graded(0), g.graded(1), g.graded(2)};
   const bool shift = m_has_outlet && leak > 0.0;
   return sor_convergence_loop(
       set, SorFirstCheck::after_first_block,
@@ -111,7 +114,11 @@ SorResult GasSolver::solve_pressure_system() {
               sum_over_cells(g, [&](const Cell&, std::size_t i) { return residual(i); }) / leak;
           for_each_cell(g, [&](const Cell&, std::size_t i) { x[i] += c; });
         }
-        m_pressure_sor->iterate(x, set.omega, n);
+        if (line_axes[0] || line_axes[1] || line_axes[2]) {
+          line_sor_iterate(g, sys, x, set.omega, line_axes, n);
+        } else {
+          m_pressure_sor->iterate(x, set.omega, n);
+        }
       });
 }
 

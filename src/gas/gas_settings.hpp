@@ -10,6 +10,10 @@
 namespace pollen::gas {
 
 enum class TurbulenceModel { laminar, k_epsilon };
+/// The k-epsilon model at walls: the standard wall functions (log layer, y+ above about 30:
+/// kernels/gas/wall_functions.hpp) or the two-layer treatment that holds at any first-cell
+/// height (kernels/gas/two_layer.hpp).
+enum class WallTreatment { standard, two_layer };
 
 /// Piecewise-linear in time, constant beyond its ends; a single point is a constant.
 struct VectorSchedule {
@@ -23,6 +27,7 @@ struct GasSettings {
   double viscosity = 2.0e-5;  // dynamic mu [Pa s]
   TurbulenceModel turbulence = TurbulenceModel::k_epsilon;
   KEpsilonConstants k_eps;    // kernels/gas/k_epsilon.hpp
+  WallTreatment wall_treatment = WallTreatment::standard;  // gas.wall_treatment
   bool kato_launder = false;  // production nu_t S Omega (Kato & Launder 1993), gas.kato_launder
   std::array<double, 3> gravity{0.0, 0.0, -9.8};  // [m/s^2]
   VectorSchedule frame_acceleration;              // a of the box; the gas feels -a [m/s^2]

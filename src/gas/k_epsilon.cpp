@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "kernels/gas/k_epsilon.hpp"
 #include "kernels/gas/simple.hpp"
+#include "kernels/gas/two_layer.hpp"
 #include "kernels/gas/wall_functions.hpp"
 #include "src/gas/boundary_faces.hpp"
 #include "src/gas/cell_loops.hpp"
@@ -16,7 +18,12 @@
 namespace pollen::gas {
 
 KEpsilonModel::KEpsilonModel(const Grid& g, const Boundaries& bc)
-    : m_system(g), m_production(make_field(g)), m_wall_epsilon(make_field(g, -1.0)) {
+    : m_system(g),
+      m_production(make_field(g)),
+      m_fixed_epsilon(make_field(g, -1.0)),
+      m_wall_distance(make_field(g, std::numeric_limits<double>::infinity())),
+      m_near_epsilon(make_field(g)),
+      m_near_weight(make_field(g)) {
   // Each boundary face writes only its own slot (axis, side) of its inner cell, so the table
   // does not depend on the order of the faces; the share is summed over the slots in order.
   std::vector<int> slot(g.padded_size(), -1);
@@ -40,6 +47,40 @@ KEpsilonModel::KEpsilonModel(const Grid& g, const Boundaries& bc)
   });
   for (WallCell& w : m_wall_cells)
     for (double fw : w.fraction) w.share += fw;
+  // The wall distance: to the nearest side that has a wall part (an opening in it is taken
+  // as wall, a simplification that only matters next to the opening).
+  bool wall_side[6] = {};
+  for_each_box_face(g, bc, [&](const BoxFace& side) {
+    if (side.wall.kind == WallKind::slip) return;
+    const FaceOpenings& o = side.openings;
+    for_each_boundary_face(side, [&](const BoundaryFace& f) {
+      if (o.inlet_fraction[f.at] + o.outlet_fraction[f.at] < 1.0) wall_side[static_cast<int>(side.face)] = true;
+    });
+  });
+  for_each_cell(g, [&](const Cell& c, std::size_t i) {
+    double y = std::numeric_limits<double>::infinity();
+    for (int d = 0; d < 3; ++d) {
+      const double x = g.centre(d, c[d]);
+      if (wall_side[2 * d]) y = std::min(y, x);
+      if (wall_side[2 * d + 1]) y = std::min(y, g.size[d] - x);
+    }
+    m_wall_distance[i] = y;
+  });
+}
+
+void KEpsilonModel::update_eddy_viscosity(const Grid& g, const GasSettings& set,
+                                          GasFields& f) const {
+  const KEpsilonConstants& c = set.k_eps;
+  if (set.wall_treatment == WallTreatment::two_layer) {
+    const double nu = set.viscosity / set.density;
+    for_each_cell(g, [&](const Cell&, std::size_t i) {
+      f.nu_t[i] = two_layer_eddy_viscosity(f.k[i], f.epsilon[i], m_wall_distance[i], nu, c);
+    });
+    return;
+  }
+  for_each_cell(g, [&](const Cell&, std::size_t i) {
+    f.nu_t[i] = eddy_viscosity(f.k[i], f.epsilon[i], c.c_mu);
+  });
 }
 
 // Production P_k / rho = nu_t 2 S:S at cell centres from the resolved velocity gradient; in
@@ -57,6 +98,15 @@ void KEpsilonModel::compute_production(const Grid& g, const GasSettings& set, co
                                                              rotation_rate_invariant(grad))
                           : production_per_mass(f.nu_t[i], strain_rate_invariant(grad));
   });
+  const bool two_layer = set.wall_treatment == WallTreatment::two_layer;
+  if (two_layer) {  // the near-wall layer: epsilon from the length scale
+    for_each_cell(g, [&](const Cell&, std::size_t i) {
+      const double k = floor_k(f.k[i]), y = m_wall_distance[i];
+      const double lambda = two_layer_blend(turbulence_reynolds(y, k, nu));
+      m_near_epsilon[i] = lambda < 0.999 ? floor_epsilon(two_layer_epsilon(k, y, nu, c)) : 0.0;
+      m_near_weight[i] = lambda < 0.999 ? (1.0 - lambda) / std::max(lambda, 1e-12) : 0.0;
+    });
+  }
   // Wall cells: each writes only its own cell.
   using Range = tbb::blocked_range<std::size_t>;
   parallel_for(Range(0, m_wall_cells.size(), 64), [&](const Range& r) {
@@ -79,11 +129,17 @@ void KEpsilonModel::compute_production(const Grid& g, const GasSettings& set, co
                                (wall.kind == WallKind::moving ? wall.velocity[a] : 0.0);
             u_t2 += rel * rel;
           }
-          p_wall += wall_production(fw, nu, k, y, std::sqrt(u_t2), c);
-          e_wall += fw * wall_epsilon(k, y, c);
+          if (two_layer) {
+            p_wall += spalding_wall_production(fw, nu, y, std::sqrt(u_t2), c);
+            e_wall += fw * two_layer_epsilon(k, y, nu, c);
+          } else {
+            p_wall += wall_production(fw, nu, k, y, std::sqrt(u_t2), c);
+            e_wall += fw * wall_epsilon(k, y, c);
+          }
         }
       m_production[i] = wall_cell_production(m_production[i], p_wall, w.share);
-      m_wall_epsilon[i] = wall_cell_epsilon(e_wall, w.share);
+      m_fixed_epsilon[i] = two_layer ? floor_epsilon(wall_cell_epsilon(e_wall, w.share))
+                                     : wall_cell_epsilon(e_wall, w.share);
     }
   });
 }
@@ -100,10 +156,10 @@ double KEpsilonModel::transport(const Grid& g, const GasSettings& set, const Bou
   Field* nb[3][2] = {{&sys.a_w, &sys.a_e}, {&sys.a_s, &sys.a_n}, {&sys.a_b, &sys.a_t}};
   for_each_cell(g, [&](const Cell& cell, std::size_t i) {
     const double eps_g = f.void_fraction[i];
-    if (!is_k && m_wall_epsilon[i] >= 0.0) {  // wall function: epsilon fixed
+    if (!is_k && m_fixed_epsilon[i] >= 0.0) {  // wall function: epsilon fixed
       for (int d = 0; d < 3; ++d) (*nb[d][0])[i] = (*nb[d][1])[i] = 0.0;
       sys.a_p[i] = 1.0;
-      sys.b[i] = m_wall_epsilon[i];
+      sys.b[i] = m_fixed_epsilon[i];
       return;
     }
     double a_p = 0.0, b = 0.0, net_out = 0.0;
@@ -156,6 +212,15 @@ double KEpsilonModel::transport(const Grid& g, const GasSettings& set, const Bou
       const double a_time = time_coefficient(rho, eps_g, vol, dt);
       a_p += a_time;
       b += a_time * phi_old[i];
+    }
+    if (!is_k && m_near_weight[i] > 0.0) {
+      // Two-layer: the transported epsilon pulled towards the length scale's by the weight
+      // (1 - lambda) / lambda of the diagonal, so the result is about lambda e_transport +
+      // (1 - lambda) e_two_layer, continuous across Re_y* (a switch between a fixed and a
+      // transported epsilon there left steady SIMPLE in a limit cycle).
+      const double pull = m_near_weight[i] * a_p;
+      a_p += pull;
+      b += pull * m_near_epsilon[i];
     }
     const RelaxedDiagonal relaxed = under_relax(a_p, b, phi[i], alpha);
     sys.a_p[i] = relaxed.a_p;

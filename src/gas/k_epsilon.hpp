@@ -5,7 +5,9 @@
 // convection with the face mass fluxes of the momentum solve, implicit Euler (or steady and
 // under-relaxed), the destruction terms in the diagonal (Patankar 1980, Sec. 7.2) so that k
 // and epsilon stay positive. Wall-adjacent cells of no-slip and moving walls take their
-// epsilon and a blend of their production from the wall functions. Boundaries: inlets a fixed
+// epsilon and a blend of their production from the wall functions; with the two-layer wall
+// treatment (kernels/gas/two_layer.hpp) every cell of the near-wall layer takes its epsilon
+// from the length scale, and the eddy viscosity is blended there. Boundaries: inlets a fixed
 // value (diffusion over h/2 and the inflow), walls and outlets zero gradient.
 #include <array>
 #include <cstddef>
@@ -37,6 +39,14 @@ class KEpsilonModel {
                            GasFields& f, const GasFields& old,
                            const std::array<Field, 3>& mass_flux, double dt);
 
+  /// nu_t of every interior cell from f's k and epsilon: C_mu k^2 / epsilon, blended with
+  /// the two-layer value near walls when settings ask for it.
+  void update_eddy_viscosity(const Grid& grid, const GasSettings& settings, GasFields& f) const;
+
+  /// Distance of each cell centre to the nearest no-slip or moving wall (a box side with a
+  /// wall part; +inf in a box without one) [m].
+  const Field& wall_distance() const { return m_wall_distance; }
+
  private:
   // A cell next to a no-slip or moving wall: the wall fraction of each of its six faces
   // (index 2 axis + side, side 1 the max side; 0 for faces that are not wall) and their sum,
@@ -56,7 +66,10 @@ class KEpsilonModel {
 
   SevenPointSystem m_system;
   Field m_production;    // P_k / rho at the cell centres [m^2/s^3]
-  Field m_wall_epsilon;  // the fixed epsilon of wall cells; -1 elsewhere
+  Field m_fixed_epsilon;  // the fixed epsilon of wall (and two-layer) cells; -1 elsewhere
+  Field m_wall_distance;
+  Field m_near_epsilon;  // two-layer: epsilon of the length scale near walls
+  Field m_near_weight;   // two-layer: its weight (1 - lambda) / lambda; 0 in the outer flow
   std::vector<WallCell> m_wall_cells;
 };
 

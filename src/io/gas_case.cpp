@@ -124,6 +124,13 @@ GasCase read_gas_case(CaseFile& f) {
   // The stagnation-point limiter of k's production (kernels/gas/k_epsilon.hpp): where a jet
   // impinges, standard k-epsilon overpredicts k, which drives the turbulent dispersion.
   s.kato_launder = f.boolean("gas.kato_launder", d.kato_launder);
+  // The wall treatment of k-epsilon (kernels/gas/two_layer.hpp): "standard" wall functions
+  // for first cells in the log layer, "two_layer" for any first-cell height (graded cells).
+  s.wall_treatment = f.choice<WallTreatment>(
+      "gas.wall_treatment", "standard",
+      {{"standard", WallTreatment::standard}, {"two_layer", WallTreatment::two_layer}});
+  if (s.wall_treatment != WallTreatment::standard && s.turbulence != TurbulenceModel::k_epsilon)
+    f.fail("gas.wall_treatment", "is a k-epsilon option: gas.turbulence is \"laminar\"");
   if (s.kato_launder && s.turbulence != TurbulenceModel::k_epsilon)
     f.fail("gas.kato_launder", "is a k-epsilon option: gas.turbulence is \"laminar\"");
   s.gravity = f.vec3("body.gravity", std::array<double, 3>{0.0, 0.0, -9.8});

@@ -51,7 +51,7 @@ Problem assemble(std::array<int, 3> cells, std::array<double, 3> size, Boundary 
         const std::size_t c = g.index(i, j, k);
         const double x = (i - 0.5) * dx, y = (j - 0.5) * dy, z = (k - 0.5) * dz;
         p.exact[c] = phi(x, y, z);
-        double a_p = 0.0, b = f(x, y, z) * g.cell_volume();
+        double a_p = 0.0, b = f(x, y, z) * g.uniform_cell_volume();
         // One face: interior neighbour, or boundary (Dirichlet at the face centre fx, fy, fz).
         auto face = [&](double& a_nb, bool interior, double a, double fx, double fy, double fz) {
           if (interior) {

@@ -5,16 +5,20 @@
 // not expected from a different second-order discretisation on a comparable grid).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "tests/gas_support.hpp"
 
 namespace pollen {
 namespace {
 
-void expect_matches_ghia(const std::string& case_file, const std::string& re) {
-  test::GasRun run = test::run_steady(test::shipped_case(case_file));
-  ASSERT_TRUE(run.converged) << case_file << " did not converge";
+double expect_matches_ghia(const std::string& case_file, const std::string& re,
+                          const std::vector<std::string>& sets = {}) {
+  test::GasRun run = test::run_steady(test::shipped_case(case_file), sets);
+  EXPECT_TRUE(run.converged) << case_file << " did not converge";
   const auto& g = run.config.grid;
   const auto& f = run.solver->fields();
   const double z = 0.5 * g.size[2];
@@ -33,8 +37,10 @@ void expect_matches_ghia(const std::string& case_file, const std::string& re) {
     EXPECT_NEAR(v, v_ref, 0.02) << "v at x = " << x << ", Re = " << re;
     worst = std::max(worst, std::abs(v - v_ref));
   }
-  std::printf("Re = %s: largest centreline error %.4f of the lid speed, %d iterations\n",
-              re.c_str(), worst, run.iterations);
+  std::printf("Re = %s, %d x %d cells: largest centreline error %.4f of the lid speed, %d "
+              "iterations\n",
+              re.c_str(), g.nx(), g.ny(), worst, run.iterations);
+  return worst;
 }
 
 TEST(GasCavity, Re100MatchesGhia) {
@@ -43,6 +49,17 @@ TEST(GasCavity, Re100MatchesGhia) {
 
 TEST(GasCavity, Re1000MatchesGhia) {
   expect_matches_ghia("cases/verification/cavity_re1000.toml", "1000");
+}
+
+// Re = 1000 on 64 x 64 uniform cells graded towards all four walls (first cell 2 mm of the
+// unit cavity, ratio 1.1, to the uniform 1/64 away from them: 90 cells per axis): within
+// Ghia's 2 % like the uniform 128 x 128 (measured 1.85 %; the uniform 64 x 64 it refines, 1.80 %:
+// the tabulated centreline points lie mostly in the core the two share).
+TEST(GasCavity, Re1000OnGradedCellsMatchesGhia) {
+  expect_matches_ghia("cases/verification/cavity_re1000.toml", "1000",
+                      {"grid.cells=[64, 64, 1]", "grid.size=[1.0, 1.0, 0.015625]",
+                       "grid.grading.x.first_cell=0.002", "grid.grading.y.first_cell=0.002",
+                       "grid.grading.x.growth=1.1", "grid.grading.y.growth=1.1"});
 }
 
 }  // namespace

@@ -12,6 +12,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "tests/gas_support.hpp"
 
@@ -30,16 +32,20 @@ double duct_shape(double y, double z) {
   return s;
 }
 
-TEST(GasDuct, LaminarFullyDevelopedProfileMatchesSeries) {
+// The relative L2 error (area-weighted over the cells of the section) of u / U at x = 15 D
+// against the series, and the discrete mean u / U (the inlet's, exactly, by mass conservation).
+struct DuctError {
+  double l2, mean;
+};
+
+DuctError duct_error(const std::vector<std::string>& sets) {
   const double side = 0.01, length = 18 * side, speed = 0.1;
-  CaseFile file = test::shipped_case("cases/verification/square_duct.toml");
-  test::GasRun run = test::run_steady(std::move(file));
-  ASSERT_TRUE(run.converged);
+  test::GasRun run = test::run_steady(test::shipped_case("cases/verification/square_duct.toml"), sets);
+  EXPECT_TRUE(run.converged);
   const auto& g = run.config.grid;
-  ASSERT_NEAR(g.size[0], length, 1e-15);
+  EXPECT_NEAR(g.size[0], length, 1e-15);
   const int face = static_cast<int>(std::lround(15 * side / g.dx()));
-  // Analytic mean of the shape over the square, by the same series integrated exactly:
-  // mean = (1/4) int int shape = sum (-1)^.. [..] ... evaluated here by fine quadrature.
+  // Analytic mean of the shape over the square, by fine quadrature of the series.
   const int q = 400;
   double mean = 0.0;
   for (int a = 0; a < q; ++a)
@@ -49,20 +55,39 @@ TEST(GasDuct, LaminarFullyDevelopedProfileMatchesSeries) {
   double err2 = 0.0, ref2 = 0.0, discrete_mean = 0.0;
   for (int k = 1; k <= g.nz(); ++k)
     for (int j = 1; j <= g.ny(); ++j) {
-      const double y = ((j - 0.5) * g.dy() - 0.5 * side) / (0.5 * side);
-      const double z = ((k - 0.5) * g.dz() - 0.5 * side) / (0.5 * side);
+      const double area = g.width(1, j) * g.width(2, k);
+      const double y = (g.centre(1, j) - 0.5 * side) / (0.5 * side);
+      const double z = (g.centre(2, k) - 0.5 * side) / (0.5 * side);
       const double u = run.solver->fields().u[g.index(face, j, k)] / speed;
       const double u_ref = duct_shape(y, z) / mean;
-      err2 += (u - u_ref) * (u - u_ref);
-      ref2 += u_ref * u_ref;
-      discrete_mean += u;
+      err2 += area * (u - u_ref) * (u - u_ref);
+      ref2 += area * u_ref * u_ref;
+      discrete_mean += area * u;
     }
-  discrete_mean /= g.ny() * g.nz();
-  const double l2 = std::sqrt(err2 / ref2);
-  std::printf("square duct, Re = 100, x = 15 D: relative L2 error %.4f (mean u / U %.12f)\n", l2,
-              discrete_mean);
-  EXPECT_NEAR(discrete_mean, 1.0, 1e-6);  // mass conservation through the section
-  EXPECT_LT(l2, 0.01);
+  discrete_mean /= side * side;
+  const DuctError e{std::sqrt(err2 / ref2), discrete_mean};
+  std::printf("square duct, Re = 100, x = 15 D, %d x %d cells across: relative L2 error %.4f "
+              "(mean u / U %.12f)\n",
+              g.ny(), g.nz(), e.l2, e.mean);
+  return e;
+}
+
+TEST(GasDuct, LaminarFullyDevelopedProfileMatchesSeries) {
+  const DuctError e = duct_error({});
+  EXPECT_NEAR(e.mean, 1.0, 1e-6);  // mass conservation through the section
+  EXPECT_LT(e.l2, 0.01);
+}
+
+// The same duct on cells graded towards its four walls (first cell 0.2 mm, ratio 1.2, 1 mm
+// away from the walls: 20 cells across, finer at the walls and coarser in the core than the
+// uniform 0.5 mm): against the series within the same 1 %, and mass conserved as exactly.
+TEST(GasDuct, GradedCellsMatchTheSeriesAsTheUniformDo) {
+  const DuctError uniform = duct_error({});
+  const DuctError graded = duct_error({"grid.cells=[72, 10, 10]", "grid.grading.y.first_cell=2e-4",
+                                       "grid.grading.z.first_cell=2e-4"});
+  EXPECT_NEAR(graded.mean, 1.0, 1e-6);
+  EXPECT_LT(graded.l2, 0.01);
+  std::printf("graded / uniform L2 error: %.3f\n", graded.l2 / uniform.l2);
 }
 
 }  // namespace

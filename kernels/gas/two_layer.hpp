@@ -1,0 +1,102 @@
+#pragma once
+// A wall treatment that holds wherever the first cell centre falls (gas.wall_treatment =
+// "two_layer"; docs/gas.md): the two-layer model near walls, blended with the standard
+// k-epsilon away from them, and the wall shear from Spalding's profile.
+//
+// Near a wall, where the turbulence Reynolds number Re_y = y k^(1/2) / nu (y the distance to
+// the nearest wall) is below Re_y* = 200, epsilon is not transported but given by a length
+// scale, and the eddy viscosity by another (the one-equation model of Wolfshtein 1969,
+// Int. J. Heat Mass Transfer 12, 301-318, in the form of Chen & Patel 1988, AIAA J. 26,
+// 641-648):
+//   epsilon = k^(3/2) / l_eps,   l_eps = c_l y (1 - exp(-Re_y / A_eps)),
+//   nu_t,2layer = C_mu k^(1/2) l_mu,   l_mu = c_l y (1 - exp(-Re_y / A_mu)),
+//   c_l = kappa C_mu^(-3/4),   A_mu = 70,   A_eps = 2 c_l.
+// (A_eps = 2 c_l makes epsilon tend to the exact wall limit 2 nu k / y^2; far from the wall
+// l_eps -> c_l y is the log layer's epsilon = C_mu^(3/4) k^(3/2) / (kappa y).) The eddy
+// viscosity is blended into the k-epsilon one (Jongen 1998, EPFL thesis 1779; the enhanced
+// wall treatment of the ANSYS Fluent Theory Guide, Sec. 4.12.3):
+//   nu_t = lambda C_mu k^2 / epsilon + (1 - lambda) nu_t,2layer,
+//   lambda = (1 + tanh((Re_y - Re_y*) / A)) / 2,   A = Delta Re_y / artanh(0.98),
+// with Delta Re_y = 0.1 Re_y* (the guide's range is 5-20 %), so lambda is within 1 % of 0 or 1
+// a Delta Re_y from Re_y*.
+//
+// At the wall itself the momentum equation needs the shear of the wall-adjacent node, U at
+// distance y: tau_w = rho u_tau^2 with u_tau from Spalding's profile through the node (a root
+// of u+ y+(u+) = U y / nu, kernels/gas/spalding.hpp), the viscous law at y+ ~ 1, the log law
+// beyond 30 and the buffer layer between, instead of the standard wall function's switch at
+// y+ = 11.63 with u_tau from k (which has not reached its equilibrium value C_mu^(-1/2)
+// u_tau^2 in the sublayer). The wall cell's production is the turbulent shear stress times
+// the profile's gradient at the centre, P_k / rho = (tau_w / rho - nu dU/dy) dU/dy
+// = (u_tau^4 / nu) (1 - f') f', f' = du+/dy+: zero at the wall, u_tau^3 / (kappa y) (1 - 1 /
+// (kappa y+)) in the log layer.
+// Units: k [m^2/s^2], y [m], nu [m^2/s], velocities [m/s].
+#include <algorithm>
+#include <cmath>
+
+#include "kernels/gas/k_epsilon.hpp"
+#include "kernels/gas/spalding.hpp"
+
+namespace pollen::gas {
+
+inline constexpr double kTwoLayerReynolds = 200.0;  // Re_y*: the edge of the near-wall layer
+inline constexpr double kTwoLayerAMu = 70.0;        // A_mu (Chen & Patel 1988)
+
+/// c_l = kappa C_mu^(-3/4).
+inline double two_layer_cl(const KEpsilonConstants& c) {
+  return c.kappa * std::pow(c.c_mu, -0.75);
+}
+
+/// Re_y = y k^(1/2) / nu.
+inline double turbulence_reynolds(double y, double k, double nu) {
+  return y * std::sqrt(std::max(k, 0.0)) / nu;
+}
+
+/// lambda of the blend (1 in the outer flow, 0 at the wall).
+inline double two_layer_blend(double re_y) {
+  const double width = 0.1 * kTwoLayerReynolds / std::atanh(0.98);
+  return 0.5 * (1.0 + std::tanh((re_y - kTwoLayerReynolds) / width));
+}
+
+/// epsilon = k^(3/2) / l_eps in the near-wall layer. in: k > 0 (floored), y > 0.
+inline double two_layer_epsilon(double k, double y, double nu, const KEpsilonConstants& c) {
+  const double cl = two_layer_cl(c);
+  const double re_y = turbulence_reynolds(y, k, nu);
+  const double l_eps = cl * y * -std::expm1(-re_y / (2.0 * cl));
+  return k * std::sqrt(k) / l_eps;
+}
+
+/// nu_t blended between the k-epsilon value and the two-layer C_mu k^(1/2) l_mu.
+inline double two_layer_eddy_viscosity(double k, double epsilon, double y, double nu,
+                                       const KEpsilonConstants& c) {
+  const double re_y = turbulence_reynolds(y, k, nu);
+  const double lambda = two_layer_blend(re_y);
+  const double l_mu = two_layer_cl(c) * y * -std::expm1(-re_y / kTwoLayerAMu);
+  const double near = c.c_mu * std::sqrt(std::max(k, 0.0)) * l_mu;
+  return lambda * eddy_viscosity(k, epsilon, c.c_mu) + (1.0 - lambda) * near;
+}
+
+/// The kinematic viscosity nu_w for which the wall shear is tau_w = rho nu_w U / y, from
+/// Spalding's profile through the node (U the tangential speed relative to the wall):
+/// nu_w = u_tau^2 y / U = nu R / u+^2 with R = U y / nu; nu where U = 0.
+inline double spalding_wall_viscosity(double nu, double u_t, double y,
+                                      const KEpsilonConstants& c) {
+  const double r = std::abs(u_t) * y / nu;
+  if (!(r > 1e-12)) return nu;
+  const double u_plus = spalding_u_plus_of_reynolds(r, c.kappa, c.wall_e);
+  return nu * r / (u_plus * u_plus);
+}
+
+/// The wall cell's production per unit mass from the profile through its centre, times the
+/// wall fraction `weight` (as wall_production of the standard wall functions).
+inline double spalding_wall_production(double weight, double nu, double y, double u_t,
+                                       const KEpsilonConstants& c) {
+  const double r = std::abs(u_t) * y / nu;
+  if (!(r > 1e-12)) return 0.0;
+  const double u_plus = spalding_u_plus_of_reynolds(r, c.kappa, c.wall_e);
+  const double u_tau = std::abs(u_t) / u_plus;
+  const double slope = 1.0 / spalding_dy_du(u_plus, c.kappa, c.wall_e);  // du+/dy+
+  const double u_tau2 = u_tau * u_tau;
+  return weight * (u_tau2 * u_tau2 / nu) * (1.0 - slope) * slope;
+}
+
+}  // namespace pollen::gas
