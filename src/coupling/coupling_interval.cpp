@@ -20,7 +20,10 @@ int dem_steps_per_gas_step(const gas::Boundaries& boundaries, const gas::Grid& g
     if (p.kind == gas::PatchKind::outlet) outlet_area += area;
   }
   if (outlet_area > 0.0) u_ref = std::max(u_ref, q / outlet_area);
-  const double h = std::min({grid.dx(), grid.dy(), grid.dz()});
+  // The smallest cell of any axis (a graded axis's wall cell): the gas CFL number is then
+  // bounded everywhere, the jet's speed taken as if it reached that cell.
+  const double h =
+      std::min({grid.smallest_spacing(0), grid.smallest_spacing(1), grid.smallest_spacing(2)});
   const double tau_p = stokes_response_time(particle_density, diameter, viscosity);
   const double dt_gas = coupling_interval(h, u_ref, tau_p);
   // At least one step; at most the 1e8 that coupling.dem_steps_per_gas_step may be given

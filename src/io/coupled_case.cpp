@@ -39,7 +39,7 @@ void check_void_fraction_scheme(CaseFile& f, const CoupledCase& c, VoidFractionM
   double h = HUGE_VAL;
   int axis = 0;
   for (int a = 0; a < 3; ++a)
-    if (g.spacing(a) < h) h = g.spacing(a), axis = a;
+    if (g.smallest_spacing(a) < h) h = g.smallest_spacing(a), axis = a;
   if (d > h)
     f.fail("coupling.void_fraction",
            fmt::format(
@@ -74,7 +74,7 @@ void read_diffusion_smoothing(CaseFile& f, const CoupledCase& c, CouplingSetting
   // b / h = 8 and N = 32; 15 % at b / h = 1 for any N: docs/near_wall.md), so N grows with
   // (b / h)^2 only as far as the grid can use it; the cost is N solves per axis and field.
   double h = HUGE_VAL;
-  for (int a = 0; a < 3; ++a) h = std::min(h, c.gas.grid.spacing(a));
+  for (int a = 0; a < 3; ++a) h = std::min(h, c.gas.grid.smallest_spacing(a));
   const double ratio = s.diffusion.bandwidth / h;
   const auto automatic = std::max<std::int64_t>(2, std::llround(std::ceil(0.5 * ratio * ratio)));
   s.diffusion.steps = static_cast<int>(

@@ -3,7 +3,11 @@
 // Inertial Particles within Accelerated Domain"; docs/case.md) and mass conservation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "tests/gas_support.hpp"
 
@@ -131,6 +135,54 @@ TEST(GasPaperBox, FlowFeaturesAndMassBalance) {
     check_TwoCounterRotatingRecirculations();
   }
   run_ = nullptr;
+}
+
+// The same box on cells graded towards the floor and the ceiling (first cell 0.5 mm, ratio
+// 1.2, to the uniform 4 mm: 35 cells in z), both grids with the two-layer wall treatment (the
+// 4 mm grid's first centre lies near y+ 3 under the wall jet, where the standard wall
+// functions do not hold): mass conserved as exactly; each outlet's flow within 1 % of the
+// uniform grid's (measured 1e-5); the wall jet along the floor (u at x = 0.15 m, y = 0.04 m)
+// from 8 mm up, where the two grids have the same cells, within 8 % of the jet's peak of the
+// uniform grid's (measured 5.2 %: the graded grid resolves the jet's inner layer below, which
+// the 4 mm grid's wall cell spans).
+TEST(GasPaperBox, GradedFloorAndCeilingKeepTheOutletsAndTheJetAboveTheFloor) {
+  const std::vector<std::string> tight{"gas.solver.tolerance=1e-9", "gas.wall_treatment=\"two_layer\""};
+  test::GasRun uniform = test::run_steady(test::shipped_case("cases/gas/paper_box.toml"), tight);
+  test::GasRun graded = test::run_steady(
+      test::shipped_case("cases/gas/paper_box.toml"),
+      {"gas.solver.tolerance=1e-9", "grid.grading.z.first_cell=5e-4",
+       "gas.wall_treatment=\"two_layer\""});
+  ASSERT_TRUE(uniform.converged);
+  ASSERT_TRUE(graded.converged);
+  std::printf("paper box: uniform %d x %d x %d cells, %d iterations; graded %d x %d x %d cells, %d "
+              "iterations\n",
+              uniform.config.grid.nx(), uniform.config.grid.ny(), uniform.config.grid.nz(),
+              uniform.iterations, graded.config.grid.nx(), graded.config.grid.ny(),
+              graded.config.grid.nz(), graded.iterations);
+  const auto& s = *graded.solver;
+  double in = 0.0, out = 0.0;
+  for (std::size_t p = 0; p < s.boundaries().patches.size(); ++p) {
+    const double q = s.patch_outflow(p);
+    (q < 0.0 ? in : out) += std::abs(q);
+    const double q_uniform = uniform.solver->patch_outflow(p);
+    std::printf("patch %s: %.6e m^3/s graded, %.6e uniform\n",
+                s.boundaries().patches[p].name.c_str(), q, q_uniform);
+    EXPECT_NEAR(q / q_uniform, 1.0, 0.01) << s.boundaries().patches[p].name;
+  }
+  EXPECT_LT(std::abs(out - in) / in, 1e-10);
+  EXPECT_LT(s.max_cell_divergence(), 1e-10);
+  double worst = 0.0, peak = 0.0;
+  for (double z = 0.008; z <= 0.0401; z += 0.004) {
+    const std::array<double, 3> x{0.15, 0.04, z};
+    const double ug = gas::sample(graded.config.grid, graded.solver->fields().u, 0, x);
+    const double uu = gas::sample(uniform.config.grid, uniform.solver->fields().u, 0, x);
+    std::printf("  z = %.3f m: u %.4f m/s graded, %.4f uniform\n", z, ug, uu);
+    worst = std::max(worst, std::abs(ug - uu));
+    peak = std::max(peak, std::abs(uu));
+  }
+  std::printf("wall jet from 8 mm up: largest difference %.4f m/s of a peak %.4f m/s\n", worst,
+              peak);
+  EXPECT_LT(worst, 0.08 * peak);
 }
 
 }  // namespace
