@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <memory>
+#include <string>
 
 #include "src/coupling/diffusion_smoothing.hpp"
 #include "src/gas/gas_solver.hpp"
@@ -75,6 +76,26 @@ void BM_GasStepMillionCells(benchmark::State& st) {
   run_steps(st, *solver);
 }
 BENCHMARK(BM_GasStepMillionCells)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+
+// The paper box graded towards its floor and ceiling (first cell Arg / 100 mm: 0.25 and 0.5
+// mm, ratio 1.2, to the uniform 4 mm), two-layer wall treatment, from the converged steady jet:
+// its cost beside BM_GasStepPaperGrid (the same 50 x 20 cells across, more in z, and the
+// pressure correction relaxed by lines along z).
+void BM_GasStepGradedFloor(benchmark::State& st) {
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads());
+  std::vector<std::string> sets = kStep;
+  sets.push_back("grid.grading.z.first_cell=" + std::to_string(st.range(0) * 1e-5));
+  sets.push_back("gas.wall_treatment=\"two_layer\"");
+  auto solver = make_solver(sets);
+  solver->solve_steady(20000, 0, [](int, const StepReport&) {});
+  run_steps(st, *solver);
+}
+BENCHMARK(BM_GasStepGradedFloor)
+    ->Arg(25)
+    ->Arg(50)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(20)
+    ->UseRealTime();
 
 // The diffusion smoothing of coupling.void_fraction = "diffusion" (docs/near_wall.md) per
 // coupling interval, to set beside the gas step: 8 cell fields (the solid volume, the drag

@@ -62,8 +62,9 @@ pollen_test(test_gas_verification LABEL gas SOURCES
   verification/test_gas_turbulence.cpp
   verification/test_gas_graded.cpp
   verification/test_gas_steps.cpp)
-# The converged flows (cavity at 128 x 128, duct, the paper box).
+# The converged flows (cavity at 128 x 128, duct, the paper box, the graded channels).
 pollen_test(test_gas_long LABEL gas long SOURCES
+  verification/test_gas_channel_graded.cpp
   verification/test_gas_cavity.cpp
   verification/test_gas_duct.cpp
   verification/test_gas_box.cpp)

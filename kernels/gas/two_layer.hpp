@@ -78,8 +78,7 @@ inline double two_layer_eddy_viscosity(double k, double epsilon, double y, doubl
 /// The kinematic viscosity nu_w for which the wall shear is tau_w = rho nu_w U / y, from
 /// Spalding's profile through the node (U the tangential speed relative to the wall):
 /// nu_w = u_tau^2 y / U = nu R / u+^2 with R = U y / nu; nu where U = 0.
-inline double spalding_wall_viscosity(double nu, double u_t, double y,
-                                      const KEpsilonConstants& c) {
+inline double spalding_wall_viscosity(double nu, double u_t, double y, const KEpsilonConstants& c) {
   const double r = std::abs(u_t) * y / nu;
   if (!(r > 1e-12)) return nu;
   const double u_plus = spalding_u_plus_of_reynolds(r, c.kappa, c.wall_e);

@@ -26,7 +26,7 @@ struct GasSettings {
   double density = 1.205;     // rho [kg/m^3]
   double viscosity = 2.0e-5;  // dynamic mu [Pa s]
   TurbulenceModel turbulence = TurbulenceModel::k_epsilon;
-  KEpsilonConstants k_eps;    // kernels/gas/k_epsilon.hpp
+  KEpsilonConstants k_eps;                                 // kernels/gas/k_epsilon.hpp
   WallTreatment wall_treatment = WallTreatment::standard;  // gas.wall_treatment
   bool kato_launder = false;  // production nu_t S Omega (Kato & Launder 1993), gas.kato_launder
   std::array<double, 3> gravity{0.0, 0.0, -9.8};  // [m/s^2]

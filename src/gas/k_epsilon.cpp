@@ -54,7 +54,8 @@ KEpsilonModel::KEpsilonModel(const Grid& g, const Boundaries& bc)
     if (side.wall.kind == WallKind::slip) return;
     const FaceOpenings& o = side.openings;
     for_each_boundary_face(side, [&](const BoundaryFace& f) {
-      if (o.inlet_fraction[f.at] + o.outlet_fraction[f.at] < 1.0) wall_side[static_cast<int>(side.face)] = true;
+      if (o.inlet_fraction[f.at] + o.outlet_fraction[f.at] < 1.0)
+        wall_side[static_cast<int>(side.face)] = true;
     });
   });
   for_each_cell(g, [&](const Cell& c, std::size_t i) {

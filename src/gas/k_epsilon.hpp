@@ -65,7 +65,7 @@ class KEpsilonModel {
                    const std::array<Field, 3>& mass_flux, double dt, bool is_k);
 
   SevenPointSystem m_system;
-  Field m_production;    // P_k / rho at the cell centres [m^2/s^3]
+  Field m_production;     // P_k / rho at the cell centres [m^2/s^3]
   Field m_fixed_epsilon;  // the fixed epsilon of wall (and two-layer) cells; -1 elsewhere
   Field m_wall_distance;
   Field m_near_epsilon;  // two-layer: epsilon of the length scale near walls

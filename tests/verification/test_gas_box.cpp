@@ -146,19 +146,21 @@ TEST(GasPaperBox, FlowFeaturesAndMassBalance) {
 // uniform grid's (measured 5.2 %: the graded grid resolves the jet's inner layer below, which
 // the 4 mm grid's wall cell spans).
 TEST(GasPaperBox, GradedFloorAndCeilingKeepTheOutletsAndTheJetAboveTheFloor) {
-  const std::vector<std::string> tight{"gas.solver.tolerance=1e-9", "gas.wall_treatment=\"two_layer\""};
+  const std::vector<std::string> tight{"gas.solver.tolerance=1e-9",
+                                       "gas.wall_treatment=\"two_layer\""};
   test::GasRun uniform = test::run_steady(test::shipped_case("cases/gas/paper_box.toml"), tight);
-  test::GasRun graded = test::run_steady(
-      test::shipped_case("cases/gas/paper_box.toml"),
-      {"gas.solver.tolerance=1e-9", "grid.grading.z.first_cell=5e-4",
-       "gas.wall_treatment=\"two_layer\""});
+  test::GasRun graded =
+      test::run_steady(test::shipped_case("cases/gas/paper_box.toml"),
+                       {"gas.solver.tolerance=1e-9", "grid.grading.z.first_cell=5e-4",
+                        "gas.wall_treatment=\"two_layer\""});
   ASSERT_TRUE(uniform.converged);
   ASSERT_TRUE(graded.converged);
-  std::printf("paper box: uniform %d x %d x %d cells, %d iterations; graded %d x %d x %d cells, %d "
-              "iterations\n",
-              uniform.config.grid.nx(), uniform.config.grid.ny(), uniform.config.grid.nz(),
-              uniform.iterations, graded.config.grid.nx(), graded.config.grid.ny(),
-              graded.config.grid.nz(), graded.iterations);
+  std::printf(
+      "paper box: uniform %d x %d x %d cells, %d iterations; graded %d x %d x %d cells, %d "
+      "iterations\n",
+      uniform.config.grid.nx(), uniform.config.grid.ny(), uniform.config.grid.nz(),
+      uniform.iterations, graded.config.grid.nx(), graded.config.grid.ny(), graded.config.grid.nz(),
+      graded.iterations);
   const auto& s = *graded.solver;
   double in = 0.0, out = 0.0;
   for (std::size_t p = 0; p < s.boundaries().patches.size(); ++p) {

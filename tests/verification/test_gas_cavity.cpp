@@ -16,7 +16,7 @@ namespace pollen {
 namespace {
 
 double expect_matches_ghia(const std::string& case_file, const std::string& re,
-                          const std::vector<std::string>& sets = {}) {
+                           const std::vector<std::string>& sets = {}) {
   test::GasRun run = test::run_steady(test::shipped_case(case_file), sets);
   EXPECT_TRUE(run.converged) << case_file << " did not converge";
   const auto& g = run.config.grid;
@@ -37,9 +37,10 @@ double expect_matches_ghia(const std::string& case_file, const std::string& re,
     EXPECT_NEAR(v, v_ref, 0.02) << "v at x = " << x << ", Re = " << re;
     worst = std::max(worst, std::abs(v - v_ref));
   }
-  std::printf("Re = %s, %d x %d cells: largest centreline error %.4f of the lid speed, %d "
-              "iterations\n",
-              re.c_str(), g.nx(), g.ny(), worst, run.iterations);
+  std::printf(
+      "Re = %s, %d x %d cells: largest centreline error %.4f of the lid speed, %d "
+      "iterations\n",
+      re.c_str(), g.nx(), g.ny(), worst, run.iterations);
   return worst;
 }
 

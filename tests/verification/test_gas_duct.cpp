@@ -40,7 +40,8 @@ struct DuctError {
 
 DuctError duct_error(const std::vector<std::string>& sets) {
   const double side = 0.01, length = 18 * side, speed = 0.1;
-  test::GasRun run = test::run_steady(test::shipped_case("cases/verification/square_duct.toml"), sets);
+  test::GasRun run =
+      test::run_steady(test::shipped_case("cases/verification/square_duct.toml"), sets);
   EXPECT_TRUE(run.converged);
   const auto& g = run.config.grid;
   EXPECT_NEAR(g.size[0], length, 1e-15);
@@ -66,9 +67,10 @@ DuctError duct_error(const std::vector<std::string>& sets) {
     }
   discrete_mean /= side * side;
   const DuctError e{std::sqrt(err2 / ref2), discrete_mean};
-  std::printf("square duct, Re = 100, x = 15 D, %d x %d cells across: relative L2 error %.4f "
-              "(mean u / U %.12f)\n",
-              g.ny(), g.nz(), e.l2, e.mean);
+  std::printf(
+      "square duct, Re = 100, x = 15 D, %d x %d cells across: relative L2 error %.4f "
+      "(mean u / U %.12f)\n",
+      g.ny(), g.nz(), e.l2, e.mean);
   return e;
 }
 

@@ -2,11 +2,13 @@
 // - every converged transient step leaves no cell with a divergence above the stated
 //   tolerance: 1e-9 of the inflow, for a continuity tolerance of 1e-10;
 // - the result is bitwise the same for 1, 2 and 3 threads (sums in a fixed order, SOR colours
-//   independent of the partition).
+//   and the zebra lines of graded axes independent of the partition).
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
 #include <cstring>
+#include <string>
+#include <vector>
 
 #include "tests/gas_support.hpp"
 
@@ -25,12 +27,13 @@ TEST(GasSteps, EveryConvergedTransientStepIsDivergenceFree) {
   }
 }
 
-TEST(GasSteps, BitwiseEqualForAnyThreadCount) {
+// 30 steady iterations of the paper box with 1, 2 and 3 threads: every field bit for bit the
+// same. `sets` picks the grid (uniform, or graded with its line relaxation).
+void expect_bitwise_for_any_thread_count(const std::vector<std::string>& sets) {
   std::vector<gas::GasFields> results;
   for (int threads : {1, 2, 3}) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-    test::GasRun run = test::make_gas_run(test::shipped_case("cases/gas/paper_box.toml"),
-                                          {"gas.max_iterations=30"});
+    test::GasRun run = test::make_gas_run(test::shipped_case("cases/gas/paper_box.toml"), sets);
     for (int it = 0; it < 30; ++it) run.solver->iterate_steady();
     results.push_back(run.solver->fields());
   }
@@ -43,7 +46,21 @@ TEST(GasSteps, BitwiseEqualForAnyThreadCount) {
                              results[0].p.size() * sizeof(double)));
     EXPECT_EQ(0, std::memcmp(results[0].k.data(), results[r].k.data(),
                              results[0].k.size() * sizeof(double)));
+    EXPECT_EQ(0, std::memcmp(results[0].epsilon.data(), results[r].epsilon.data(),
+                             results[0].epsilon.size() * sizeof(double)));
   }
+}
+
+TEST(GasSteps, BitwiseEqualForAnyThreadCount) {
+  expect_bitwise_for_any_thread_count({"gas.max_iterations=30"});
+}
+
+// Graded in y and z (lines along both) with the two-layer wall treatment, on 8 mm cells away
+// from the walls (kept small for the sanitizer builds).
+TEST(GasSteps, GradedBitwiseEqualForAnyThreadCount) {
+  expect_bitwise_for_any_thread_count(
+      {"gas.max_iterations=30", "grid.cells=[25, 10, 10]", "grid.grading.z.first_cell=1e-3",
+       "grid.grading.y.first_cell=2e-3", "gas.wall_treatment=\"two_layer\""});
 }
 
 }  // namespace
