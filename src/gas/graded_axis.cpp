@@ -14,6 +14,7 @@ std::vector<double> graded_faces(double size, int uniform_cells, const AxisGradi
   double layer_length = 0.0;
   for (double h = g.first_cell; h < h_core; h *= g.growth) {
     if (sides * (layer_length + h) >= size) break;
+    if (layer.size() >= kMaxGradedLayer) break;  // the caller refuses so many cells
     layer.push_back(h);
     layer_length += h;
   }

@@ -7,9 +7,14 @@
 // for as long as h_m < H (so every graded cell is smaller than H and neighbours differ by the
 // ratio r). The length left between the graded layers is split into the fewest equal cells no
 // larger than H. The axis so has more than n cells; n sets the core resolution.
+#include <cstddef>
 #include <vector>
 
 namespace pollen::gas {
+
+/// The most cells one graded layer gets (a ratio just above 1 would otherwise ask for
+/// millions); far above any grid the solver takes along an axis.
+inline constexpr std::size_t kMaxGradedLayer = std::size_t(1) << 16;
 
 struct AxisGrading {
   double first_cell = 0.0;  // h_1, the height of the cell at each graded wall [m]

@@ -7,9 +7,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "kernels/gas/two_layer.hpp"
 #include "src/gas/graded_axis.hpp"
+#include "src/io/coupled_case.hpp"
 #include "tests/gas_support.hpp"
 
 namespace pollen {
@@ -63,6 +66,47 @@ TEST(TwoLayer, SpaldingThroughANodeHasTheWallLimits) {
   EXPECT_NEAR(gas::spalding_wall_production(1.0, nu, 1e-3 * nu, 1e-6, c), 0.0, 1e-12);
   const double expected = 1.0 / (c.kappa * y) * (1.0 - 1.0 / (c.kappa * 1000.0));
   EXPECT_NEAR(gas::spalding_wall_production(1.0, nu, y, u_plus, c), expected, 1e-2 * expected);
+}
+
+// The grading keys: each bad value fails naming its key; a coupled case refuses grading.
+std::string gas_case_error(const std::string& file, const std::vector<std::string>& sets,
+                           bool coupled = false) {
+  try {
+    CaseFile f = test::shipped_case(file);
+    for (const auto& s : sets) f.set(s);
+    if (coupled) {
+      coupling::read_coupled_case(f);
+    } else {
+      gas::read_gas_case(f);
+    }
+    f.reject_unknown_keys();
+  } catch (const CaseError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(GradedAxis, BadGradingKeysAreErrorsNamingTheKey) {
+  const std::string channel = "cases/verification/channel_two_layer.toml";
+  auto fails_at = [&](const std::vector<std::string>& sets, const std::string& key) {
+    const std::string e = gas_case_error(channel, sets);
+    EXPECT_NE(e.find("key '" + key + "'"), std::string::npos) << key << ": " << e;
+  };
+  fails_at({"grid.grading.y.first_cell=0.002"}, "grid.grading.y.first_cell");  // = h_core
+  fails_at({"grid.grading.y.first_cell=-1e-5"}, "grid.grading.y.first_cell");
+  fails_at({"grid.grading.y.growth=1.0"}, "grid.grading.y.growth");
+  fails_at({"grid.grading.y.growth=3.0"}, "grid.grading.y.growth");
+  fails_at({"grid.grading.y.walls=\"top\""}, "grid.grading.y.walls");
+  fails_at({"grid.grading.y.ratio=1.2"}, "grid.grading.y.ratio");  // unknown key
+  fails_at({"grid.grading.y.first_cell=1e-6", "grid.grading.y.growth=1.001"},
+           "grid.grading.y.first_cell");  // 2 x 2,400 cells: more than 2048 along an axis
+  fails_at({"grid.grading.y.first_cell=1e-300", "grid.grading.y.growth=1.0000000001"},
+           "grid.grading.y.first_cell");
+  fails_at({"gas.turbulence=\"laminar\""}, "gas.wall_treatment");
+  EXPECT_EQ(gas_case_error(channel, {}), "");
+  const std::string coupled =
+      gas_case_error("cases/demo.toml", {"grid.grading.z.first_cell=5e-4"}, true);
+  EXPECT_NE(coupled.find("key 'grid.grading'"), std::string::npos) << coupled;
 }
 
 }  // namespace
