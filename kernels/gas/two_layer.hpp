@@ -18,7 +18,8 @@
 //   nu_t = lambda C_mu k^2 / epsilon + (1 - lambda) nu_t,2layer,
 //   lambda = (1 + tanh((Re_y - Re_y*) / A)) / 2,   A = Delta Re_y / artanh(0.98),
 // with Delta Re_y = 0.1 Re_y* (the guide's range is 5-20 %), so lambda is within 1 % of 0 or 1
-// a Delta Re_y from Re_y*.
+// a Delta Re_y from Re_y*. The solver blends epsilon by the same lambda (src/gas/k_epsilon.cpp:
+// a fixed value below Re_y* and a transported one above it made steady SIMPLE cycle).
 //
 // At the wall itself the momentum equation needs the shear of the wall-adjacent node, U at
 // distance y: tau_w = rho u_tau^2 with u_tau from Spalding's profile through the node (a root
