@@ -7,8 +7,9 @@
 // and epsilon stay positive. Wall-adjacent cells of no-slip and moving walls take their
 // epsilon and a blend of their production from the wall functions; with the two-layer wall
 // treatment (kernels/gas/two_layer.hpp) the epsilon of the near-wall layer is pulled towards
-// the length scale's and the eddy viscosity blended, both by the two-layer blend lambda. Boundaries: inlets a fixed
-// value (diffusion over h/2 and the inflow), walls and outlets zero gradient.
+// the length scale's and the eddy viscosity blended, both by the two-layer blend lambda.
+// Boundaries: inlets a fixed value (diffusion over h/2 and the inflow), walls and outlets zero
+// gradient.
 #include <array>
 #include <cstddef>
 #include <vector>
