@@ -306,7 +306,8 @@ TEST(DiffusionSmoothing, SolidVolumeIsConserved) {
   double solid = 0.0;
   for (int k = 1; k <= g.nz(); ++k)
     for (int j = 1; j <= g.ny(); ++j)
-      for (int i = 1; i <= g.nx(); ++i) solid += (1.0 - eps[g.index(i, j, k)]) * g.uniform_cell_volume();
+      for (int i = 1; i <= g.nx(); ++i)
+        solid += (1.0 - eps[g.index(i, j, k)]) * g.uniform_cell_volume();
   std::printf("solid volume: smoothed %.17g m^3, particles %.17g m^3\n", solid, volume);
   EXPECT_NEAR(solid, volume, 1e-12 * volume);
 }
