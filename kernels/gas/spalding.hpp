@@ -18,6 +18,12 @@ inline double spalding_y_plus(double u_plus, double kappa, double e_wall) {
   return u_plus + (std::exp(ku) - 1.0 - ku - 0.5 * ku * ku - ku * ku * ku / 6.0) / e_wall;
 }
 
+/// dy+/du+ of Spalding's profile at u+ (the inverse of the slope du+/dy+).
+inline double spalding_dy_du(double u_plus, double kappa, double e_wall) {
+  const double ku = kappa * u_plus;
+  return 1.0 + kappa * (std::exp(ku) - 1.0 - ku - 0.5 * ku * ku) / e_wall;
+}
+
 /// Spalding's u+(y+), the inverse of spalding_y_plus for y+ >= 0: Newton's method kept inside
 /// a bracket [lo, hi] of the root (bisection where a step would leave it). y+(u+) is
 /// increasing and convex and u+ <= y+ always; for y+ > 1 the tighter upper bound
@@ -39,20 +45,12 @@ inline double spalding_u_plus(double y_plus, double kappa, double e_wall) {
       hi = u;
     else
       lo = u;
-    const double ku = kappa * u;
-    const double slope = 1.0 + kappa * (std::exp(ku) - 1.0 - ku - 0.5 * ku * ku) / e_wall;
-    double next = u - g / slope;
+    double next = u - g / spalding_dy_du(u, kappa, e_wall);
     if (!(next >= lo && next <= hi)) next = 0.5 * (lo + hi);  // a NaN step bisects too
     if (std::abs(next - u) <= 1e-11 * u) return next;
     u = next;
   }
   return u;
-}
-
-/// dy+/du+ of Spalding's profile at u+ (the inverse of the slope du+/dy+).
-inline double spalding_dy_du(double u_plus, double kappa, double e_wall) {
-  const double ku = kappa * u_plus;
-  return 1.0 + kappa * (std::exp(ku) - 1.0 - ku - 0.5 * ku * ku) / e_wall;
 }
 
 /// u+ at a point where the velocity Reynolds number R = U y / nu = u+ y+ is known (U the

@@ -140,11 +140,11 @@ TEST(GasPaperBox, FlowFeaturesAndMassBalance) {
 // The same box on cells graded towards the floor and the ceiling (first cell 0.5 mm, ratio
 // 1.2, to the uniform 4 mm: 35 cells in z), both grids with the two-layer wall treatment (the
 // 4 mm grid's first centre lies below the log layer under the wall jet, y+ about 6 by an
-// estimate, where the standard wall functions do not hold): mass conserved as exactly; each outlet's flow within 1 % of the
-// uniform grid's (measured 1e-5); the wall jet along the floor (u at x = 0.15 m, y = 0.04 m)
-// from 8 mm up, where the two grids have the same cells, within 8 % of the jet's peak of the
-// uniform grid's (measured 5.2 %: the graded grid resolves the jet's inner layer below, which
-// the 4 mm grid's wall cell spans).
+// estimate, where the standard wall functions do not hold): mass conserved as exactly; each
+// outlet's flow within 1 % of the uniform grid's (measured 1e-5); the wall jet along the floor (u
+// at x = 0.15 m, y = 0.04 m) from 8 mm up, where the two grids have the same cells, within 8 % of
+// the jet's peak of the uniform grid's (measured 5.2 %: the graded grid resolves the jet's inner
+// layer below, which the 4 mm grid's wall cell spans).
 TEST(GasPaperBox, GradedFloorAndCeilingKeepTheOutletsAndTheJetAboveTheFloor) {
   const std::vector<std::string> tight{"gas.solver.tolerance=1e-9",
                                        "gas.wall_treatment=\"two_layer\""};
