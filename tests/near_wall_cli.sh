@@ -4,7 +4,9 @@
 # (the layer at 2 % solid fraction, the gas from rest, the accelerated frame, 0.03 s): the
 # run is bitwise the same on 1 and 2 threads (particles_final.csv, runout.csv and the state
 # hash), and a run stopped at 0.017 s (inside a coupling interval) and continued with --restart
-# ends with the same bits as the uninterrupted one.
+# ends with the same bits as the uninterrupted one. The third set runs on gas cells graded
+# towards the floor and ceiling (grid.grading.z, first cell 1 mm: docs/gas.md), with
+# cloud-in-cell and the pressure-gradient force.
 set -euo pipefail
 pollen=$1
 work=$(mktemp -d)
@@ -42,3 +44,6 @@ dispersion=(--set 'coupling.dispersion="eddy_interaction"' --set coupling.disper
 check wall_law --set 'coupling.gas_velocity="wall_law"' "${dispersion[@]}"
 check diffusion --set 'coupling.void_fraction="diffusion"' --set coupling.diffusion_bandwidth=0.004 \
   "${dispersion[@]}"
+check graded --set grid.grading.z.first_cell=0.001 --set 'coupling.gas_velocity="wall_law"' \
+  --set 'coupling.void_fraction="smoothed"' --set coupling.pressure_gradient_force=true \
+  --set 'gas.wall_treatment="two_layer"' "${dispersion[@]}"

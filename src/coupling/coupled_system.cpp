@@ -213,7 +213,7 @@ void CoupledSystem::compute_fluid_forces() {
         return 2.0 * source / m_void_fraction[cell];
       };
       gas::for_each_cell(g, [&](const gas::Cell& c, std::size_t i) {
-        if (c[a] < n) grad[a][i] = (f.p[i + s] - f.p[i]) / g.spacing(a);
+        if (c[a] < n) grad[a][i] = (f.p[i + s] - f.p[i]) / g.gap(a, c[a]);
         if (c[a] == 1) grad[a][i - s] = boundary(i - s, i);
         if (c[a] == n) grad[a][i] = boundary(i, i);
       });
@@ -352,14 +352,22 @@ std::array<double, 3> CoupledSystem::fluid_force_on_particles() const {
 
 std::array<double, 3> CoupledSystem::interphase_force_on_gas() const {
   const gas::GasFields& f = m_gas->fields();
-  const double volume = m_gas->grid().uniform_cell_volume();
+  const gas::Grid& g = m_gas->grid();
+  const bool uniform = g.uniform();
+  const double uniform_volume = uniform ? g.uniform_cell_volume() : 0.0;
   std::array<double, 3> s{};
   // Every face, boundary faces included (their share is held by the boundary's pressure);
-  // outside the stencils K and E are zero.
+  // outside the stencils K and E are zero. Each face's control volume, the one the deposit
+  // divided by (ParticleDeposit::drag_on_faces).
   for (int a = 0; a < 3; ++a) {
     const gas::Field& u = f.velocity(a);
-    for (std::size_t i = 0; i < u.size(); ++i)
-      s[a] += volume * (f.interphase_force[a][i] - f.interphase_drag[a][i] * u[i]);
+    for (int k = 0; k <= g.nz() + 1; ++k)
+      for (int j = 0; j <= g.ny() + 1; ++j)
+        for (int i = 0; i <= g.nx() + 1; ++i) {
+          const std::size_t at = g.index(i, j, k);
+          const double volume = uniform ? uniform_volume : g.face_volume(a, i, j, k);
+          s[a] += volume * (f.interphase_force[a][at] - f.interphase_drag[a][at] * u[at]);
+        }
   }
   return s;
 }

@@ -57,7 +57,8 @@ inline gas::SampleStencil wall_law_stencil(const gas::Grid& g, int axis, std::ar
     if (n == axis) continue;
     const int side = wall_half_cell(g, wall.no_slip, n, x[n]);
     if (side < 0) continue;
-    x[n] = side ? g.size[n] - 0.5 * g.spacing(n) : 0.5 * g.spacing(n);
+    const double y_p = wall_centre_distance(g, n, side);
+    x[n] = side ? g.size[n] - y_p : y_p;
     scale *= static_cast<double>(wall.factor[n][i]);
   }
   gas::SampleStencil st = gas::sample_stencil(g, axis, x);

@@ -57,6 +57,8 @@ class ParticleDeposit {
  private:
   template <class Body>
   static void for_each_chunk(std::size_t n, const Body& body);
+  /// K and E of component `axis` divided by each face's control volume (graded grids).
+  static void per_face_volume(const gas::Grid& g, int axis, gas::Field& K, gas::Field& E);
   static void reduce_chunks(const std::vector<double>& sums, std::size_t cells,
                             std::size_t components, std::size_t component, gas::Field& out);
 
@@ -82,7 +84,9 @@ void ParticleDeposit::drag_on_faces(const gas::Grid& g, const ParticleStore& p,
                                     const std::array<Column<float>, 3>* factor) {
   const std::size_t cells = g.padded_size();
   m_chunk_sums.assign(kChunks * 6 * cells, 0.0);
-  const double inv_volume = 1.0 / g.uniform_cell_volume();
+  // Per unit volume: on a uniform grid every control volume is the cell's, applied per
+  // particle; on a graded one each face's own (Grid::face_volume), applied after the sums.
+  const double inv_volume = g.uniform() ? 1.0 / g.uniform_cell_volume() : 1.0;
   for_each_chunk(p.size(), [&](std::size_t chunk, std::size_t begin, std::size_t end) {
     double* sums = m_chunk_sums.data() + chunk * 6 * cells;
     const double* v[3] = {p.vx.data(), p.vy.data(), p.vz.data()};
@@ -106,6 +110,7 @@ void ParticleDeposit::drag_on_faces(const gas::Grid& g, const ParticleStore& p,
   for (std::size_t a = 0; a < 3; ++a) {
     reduce_chunks(m_chunk_sums, cells, 6, a, K[a]);
     reduce_chunks(m_chunk_sums, cells, 6, 3 + a, E[a]);
+    if (!g.uniform()) per_face_volume(g, static_cast<int>(a), K[a], E[a]);
   }
 }
 

@@ -7,6 +7,7 @@
 #include "kernels/grid/trilinear.hpp"
 #include "src/coupling/wall_law_factors.hpp"
 #include "src/gas/cell_loops.hpp"
+#include "src/gas/grid_lattice.hpp"
 #include "src/util/random.hpp"
 
 namespace pollen::coupling {
@@ -33,12 +34,17 @@ void TurbulentDispersion::prepare(const gas::Grid& g, const gas::Boundaries& b, 
 }
 
 // The trilinear interpolants of 2k/3 and D at x and the gradient of D's interpolant (the
-// derivative of each corner weight along the axis: +-1/h times the other two factors).
+// derivative of each corner weight along the axis: +-1 over the distance of the two centres
+// around x, times the other two factors).
 SeenTurbulence TurbulentDispersion::at(const std::array<double, 3>& x) const {
   const gas::Grid& g = m_g;
   trilinear::LatticeAxis ax[3];
-  for (int a = 0; a < 3; ++a)
-    ax[a] = trilinear::lattice_axis(x[a], g.spacing(a), g.size[a], g.cells[a], false);
+  double inv_gap[3];  // 1 / the distance between the two centres of each axis's interval
+  for (int a = 0; a < 3; ++a) {
+    ax[a] = gas::lattice_axis(g, a, x[a], false);
+    inv_gap[a] =
+        1.0 / (g.graded(a) ? g.centre(a, ax[a].lo + 1) - g.centre(a, ax[a].lo) : g.spacing(a));
+  }
   double variance = 0.0, diffusivity = 0.0;
   std::array<double, 3> gradient{};
   for (int corner = 0; corner < 8; ++corner) {
@@ -51,7 +57,7 @@ SeenTurbulence TurbulentDispersion::at(const std::array<double, 3>& x) const {
     diffusivity += w * m_diffusivity[at];
     for (int a = 0; a < 3; ++a) {
       const double dw =
-          (d[a] ? 1.0 : -1.0) / g.spacing(a) * factor[(a + 1) % 3] * factor[(a + 2) % 3];
+          (d[a] ? inv_gap[a] : -inv_gap[a]) * factor[(a + 1) % 3] * factor[(a + 2) % 3];
       gradient[a] += dw * m_diffusivity[at];
     }
   }

@@ -31,9 +31,9 @@ void compute_wall_law_factors(const gas::Grid& g, const gas::Boundaries& b, cons
   // The centre's profile once per wall cell (a few thousand), not once per particle.
   for (int n = 0; n < 3; ++n) {
     out.centre[n].assign(g.padded_size(), 1.0);
-    const double y_p = 0.5 * g.spacing(n);
     for (int side = 0; side < 2; ++side) {
       if (!out.no_slip[2 * n + side]) continue;
+      const double y_p = wall_centre_distance(g, n, side);
       const int layer = side ? g.cells[n] : 1;
       const auto t = gas::tangential_axes(static_cast<gas::Face>(2 * n + side));
       for (int jb = 1; jb <= g.cells[t[1]]; ++jb)
@@ -62,7 +62,7 @@ void compute_wall_law_factors(const gas::Grid& g, const gas::Boundaries& b, cons
                        out.log_slope[n][i] = 0.0f;
                        continue;
                      }
-                     const double y_p = 0.5 * g.spacing(n);
+                     const double y_p = wall_centre_distance(g, n, side);
                      const double y = std::clamp(side ? g.size[n] - x[n] : x[n], 0.0, y_p);
                      const auto face = static_cast<gas::Face>(2 * n + side);
                      const auto& o = b.openings[2 * n + side];

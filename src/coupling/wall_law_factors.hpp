@@ -36,12 +36,17 @@ struct WallLawFactors {
   std::optional<SpaldingProfile> profile;
 };
 
+/// The wall distance of the centre of the cell next to the wall at 0 (side 0) or at size[n]
+/// (side 1) along axis n: half that cell's width.
+inline double wall_centre_distance(const gas::Grid& g, int n, int side) {
+  return 0.5 * g.width(n, side ? g.cells[n] : 1);
+}
+
 /// Which wall's half cell a coordinate x along axis n lies in: 0 for the face at 0, 1 for the
 /// face at size[n], -1 for none (or a face that is not a stationary no-slip wall).
 inline int wall_half_cell(const gas::Grid& g, const std::array<bool, 6>& no_slip, int n, double x) {
-  const double centre = 0.5 * g.spacing(n);  // the first cell centre's wall distance
-  if (no_slip[2 * n] && x < centre) return 0;
-  if (no_slip[2 * n + 1] && x > g.size[n] - centre) return 1;
+  if (no_slip[2 * n] && x < wall_centre_distance(g, n, 0)) return 0;
+  if (no_slip[2 * n + 1] && x > g.size[n] - wall_centre_distance(g, n, 1)) return 1;
   return -1;
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "src/gas/grid.hpp"
+
 namespace pollen::gas {
 
 std::vector<double> graded_faces(double size, int uniform_cells, const AxisGrading& g) {
@@ -30,6 +32,27 @@ std::vector<double> graded_faces(double size, int uniform_cells, const AxisGradi
   for (std::size_t i = 0; i < widths.size(); ++i) faces[i + 1] = faces[i] + widths[i];
   faces.back() = size;  // the sum's round-off: the box edge is exact
   return faces;
+}
+
+// Grid::set_faces (src/gas/grid.hpp): the bins are no wider than the smallest cell, so a bin
+// overlaps at most two cells; each bin's entry is the cell holding a point just below its
+// start, a lower bound whatever the rounding of x * inv_bin, which cell_index corrects by
+// stepping up along the faces. Capped at 2^20 bins (4 MiB): below a cell of size / 2^20 a
+// bin spans several cells and the step takes a few more faces.
+void Grid::set_faces(int axis, std::vector<double> f) {
+  const auto a = static_cast<std::size_t>(axis);
+  cells[a] = static_cast<int>(f.size()) - 1;
+  double smallest = size[a];
+  for (std::size_t i = 1; i < f.size(); ++i) smallest = std::min(smallest, f[i] - f[i - 1]);
+  const auto bins = static_cast<std::size_t>(std::min(std::ceil(size[a] / smallest), 1048576.0));
+  inv_bin[a] = static_cast<double>(bins) / size[a];
+  bin_cell[a].resize(bins);
+  for (std::size_t b = 0; b < bins; ++b) {
+    const double start = static_cast<double>(b) / inv_bin[a] * (1.0 - 1e-12);
+    const auto above = std::upper_bound(f.begin(), f.end(), start) - f.begin();
+    bin_cell[a][b] = std::clamp(static_cast<int>(above), 1, cells[a]);
+  }
+  faces[a] = std::move(f);
 }
 
 }  // namespace pollen::gas

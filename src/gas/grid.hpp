@@ -16,6 +16,7 @@
 // component leaves one layer of its padding unused.
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -25,8 +26,18 @@ struct Grid {
   std::array<int, 3> cells{1, 1, 1};          // nx, ny, nz
   std::array<double, 3> size{1.0, 1.0, 1.0};  // box edge lengths [m]
   /// Face coordinates of a graded axis, faces[a][i] for i in [0, cells[a]] (faces[a][0] = 0,
-  /// the last = size[a]); empty for a uniform axis.
+  /// the last = size[a]); empty for a uniform axis. Set through set_faces, which also builds
+  /// the lookup of cell_index.
   std::array<std::vector<double>, 3> faces;
+  /// The lookup of a graded axis: the axis cut into equal bins no wider than its smallest
+  /// cell, bin_cell[a][b] a cell at or before the one holding bin b's start (so a point of the
+  /// bin lies in it or the next cell); inv_bin[a] = bins / size.
+  std::array<std::vector<int>, 3> bin_cell;
+  std::array<double, 3> inv_bin{};
+
+  /// Grades `axis`: its face coordinates 0 = f[0] < ... < f[n] = size[axis]; sets cells[axis]
+  /// to n and builds the lookup of cell_index (src/gas/graded_axis.cpp).
+  void set_faces(int axis, std::vector<double> f);
 
   int nx() const { return cells[0]; }
   int ny() const { return cells[1]; }
@@ -65,8 +76,37 @@ struct Grid {
     if (!graded(axis)) return size[axis] / cells[axis];
     return 0.5 * (width(axis, i) + width(axis, i + 1));
   }
+  /// The interior cell (1-based, clamped into [1, n]) holding coordinate x along `axis`: a
+  /// point on or beyond a wall counts in the wall cell. Uniform: floor(x / h) + 1. Graded: no
+  /// search, the bin of x and at most a step or two along the faces.
+  int cell_index(int axis, double x) const {
+    const int n = cells[axis];
+    if (!graded(axis))
+      return std::clamp(static_cast<int>(std::floor(x / (size[axis] / n))) + 1, 1, n);
+    const std::vector<double>& f = faces[axis];
+    const std::vector<int>& bins = bin_cell[axis];
+    if (bins.empty())  // faces set without set_faces: search them
+      return std::clamp(static_cast<int>(std::upper_bound(f.begin(), f.end(), x) - f.begin()), 1,
+                        n);
+    const double s = x * inv_bin[axis];  // NaN and below 0: bin 0
+    const std::size_t last = bins.size() - 1;
+    const std::size_t b = s > 0.0 ? (s < double(last) ? static_cast<std::size_t>(s) : last) : 0;
+    int c = bins[b];
+    while (c < n && x >= f[static_cast<std::size_t>(c)]) ++c;  // f[c]: cell c's upper face
+    return c;
+  }
+
   /// Volume of interior cell (i, j, k) and the area of its face normal to `axis`.
   double cell_volume(int i, int j, int k) const { return width(0, i) * width(1, j) * width(2, k); }
+  /// Volume of the staggered control volume of the `axis` face between cells c and c + e_axis
+  /// (c = (i, j, k), c[axis] in [0, n]): the centre gap along `axis` times the cell's widths
+  /// across, in the order the momentum assembly multiplies them (gas_momentum.cpp).
+  double face_volume(int axis, int i, int j, int k) const {
+    const int c[3] = {i, j, k};
+    double extent[3];
+    for (int d = 0; d < 3; ++d) extent[d] = d == axis ? gap(axis, c[d]) : width(d, c[d]);
+    return extent[0] * extent[1] * extent[2];
+  }
   /// Area of boundary face (ia, ib) (0-based tangential indices) of a side normal to `axis`.
   double boundary_face_area(int axis, int ia, int ib) const {
     const int t0 = axis == 0 ? 1 : 0, t1 = axis == 2 ? 1 : 2;

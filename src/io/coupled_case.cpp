@@ -64,6 +64,12 @@ void read_diffusion_smoothing(CaseFile& f, const CoupledCase& c, CouplingSetting
     if (f.has("coupling.diffusion_steps")) f.integer("coupling.diffusion_steps", 2, 1, 1000);
     return;
   }
+  // The smoothing's line solves take one spacing per axis (NeumannLineSolver): on graded
+  // cells they would neither conserve the deposited volume nor give the stated kernel.
+  if (!c.gas.grid.uniform())
+    f.fail("coupling.void_fraction",
+           "\"diffusion\" needs uniform gas cells (its smoothing assumes one spacing per "
+           "axis); on a graded grid (grid.grading) use \"cell_counting\" or \"smoothed\"");
   if (!f.has("coupling.diffusion_bandwidth"))
     f.fail("coupling.diffusion_bandwidth",
            "is required with coupling.void_fraction = \"diffusion\": the smoothing length b "
@@ -111,13 +117,6 @@ CoupledCase read_coupled_case(CaseFile& f) {
   CoupledCase c;
   c.dem = read_dem_case(f);
   c.gas = gas::read_gas_case(f);
-  // Graded cells (grid.grading) reach the gas solver and its probes; the particle coupling
-  // (cell lookup, deposits, the stencils of the seen velocity) and the field output still
-  // assume uniform cells, so a coupled case refuses them rather than run on wrong weights.
-  if (!c.gas.grid.uniform())
-    f.fail("grid.grading",
-           "graded cells are supported for gas-only cases (no [particles]); a coupled case "
-           "needs uniform cells in this version");
   // One box for both phases: the gas grid spans [0, grid.size], so must the particles' box.
   for (int a = 0; a < 3; ++a) {
     if (c.dem.config.box.lo[a] != 0.0)

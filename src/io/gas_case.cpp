@@ -58,13 +58,12 @@ Grid read_grid(CaseFile& f) {
         table + ".walls", "both", {{"both", "both"}, {"min", "min"}, {"max", "max"}});
     grading.at_min = walls != "max";
     grading.at_max = walls != "min";
-    g.faces[a] = graded_faces(g.size[a], g.cells[a], grading);
-    const int n = static_cast<int>(g.faces[a].size()) - 1;
+    g.set_faces(a, graded_faces(g.size[a], g.cells[a], grading));
+    const int n = g.cells[a];
     if (n > kMaxCellsPerAxis)
       f.fail(table + ".first_cell", fmt::format("grades axis {} into {} cells, more than the {} "
                                                 "this solver takes along an axis",
                                                 "xyz"[a], n, kMaxCellsPerAxis));
-    g.cells[a] = n;
   }
   if (g.interior_cells() > kMaxCells)
     f.fail("grid.grading", fmt::format("{} cells in all, more than the {} this solver takes",

@@ -1,7 +1,9 @@
 // CFD-DEM coupling checks (label coupling):
 // - a single particle settling in still air reaches the Schiller-Naumann terminal velocity;
 // - the momentum exchange balances: the fluid force on the particles and the source in the
-//   gas are equal and opposite to round-off;
+//   gas are equal and opposite to round-off, on uniform and graded cells;
+// - on graded cells, the particle cell lookup agrees with the faces and both void-fraction
+//   methods keep the solid volume;
 // - particles leave only through the outlet, and N_inside + N_out = N_initial at every step;
 // - one-way coupling leaves the gas as without particles, bit for bit, and each particle
 //   feels the drag of an isolated one.
@@ -149,6 +151,112 @@ TEST(CouplingMomentum, DiffusionExchangeBalancesToRoundOff) {
   coupling::CoupledSystem sys(std::make_unique<DemSystem>(dem_config({0.06, 0.06, 0.12}, -9.81),
                                                           falling_cloud(0.001, 0.03)),
                               still_air(), s);
+  expect_exchange_balances(sys);
+}
+
+// --- graded gas cells (grid.grading; docs/gas.md "Graded cells")
+
+// The still-air box graded towards its x and z walls (first cells 5 and 4 mm, growth 1.5,
+// against the core's 20 mm), laminar or k-epsilon as `turbulent`.
+std::unique_ptr<gas::GasSolver> graded_still_air(bool turbulent) {
+  CaseFile file = CaseFile::parse(test::still_air_box().toml(), "still_air_graded");
+  file.set("grid.grading.x.first_cell=0.005");
+  file.set("grid.grading.x.growth=1.5");
+  file.set("grid.grading.z.first_cell=0.004");
+  file.set("grid.grading.z.growth=1.5");
+  if (turbulent) file.set("gas.turbulence=\"k-epsilon\"");
+  auto gas = test::make_gas_run(std::move(file)).solver;
+  if (turbulent) {
+    std::fill(gas->fields().k.begin(), gas->fields().k.end(), 0.01);
+    std::fill(gas->fields().epsilon.begin(), gas->fields().epsilon.end(), 0.05);
+  }
+  return gas;
+}
+
+// The cell lookup of a graded axis (Grid::cell_index: bins, no search) against the faces it
+// must agree with: every face itself (a point on face i lies in cell i + 1, the last face in
+// the last cell), the points just below and above each face, 10,000 random points, and points
+// outside the box and NaN (clamped into the wall cells). Exact: integers.
+TEST(GradedCoupling, CellLookupAgreesWithTheFaces) {
+  const gas::Grid g = graded_still_air(false)->grid();
+  for (int a : {0, 2}) {
+    ASSERT_TRUE(g.graded(a));
+    const int n = g.cells[a];
+    auto by_search = [&](double x) {  // the cell whose [face(c - 1), face(c)) holds x
+      int c = 1;
+      while (c < n && x >= g.face(a, c)) ++c;
+      return c;
+    };
+    for (int i = 0; i <= n; ++i) {
+      const double f = g.face(a, i);
+      for (double x : {f, std::nextafter(f, -1.0), std::nextafter(f, 1.0)})
+        EXPECT_EQ(g.cell_index(a, x), by_search(x)) << "axis " << a << " x " << x;
+    }
+    for (std::uint32_t i = 0; i < 10000; ++i) {
+      const double x = g.size[a] * uniform01(5, i);
+      ASSERT_EQ(g.cell_index(a, x), by_search(x)) << "axis " << a << " x " << x;
+    }
+    EXPECT_EQ(g.cell_index(a, -1.0), 1);
+    EXPECT_EQ(g.cell_index(a, 2.0 * g.size[a]), n);
+    EXPECT_EQ(g.cell_index(a, std::nan("")), 1);
+  }
+}
+
+// Both void-fraction methods on graded cells keep the particles' volume: sum (1 - eps_c) V_c
+// over the cells equals sum V_i to round-off, for a cloud reaching into the thin wall cells
+// of x and z (cell counting: each particle in one cell; cloud-in-cell: its trilinear weights
+// on the cell centres' lattice sum to 1, those beyond the wall centres kept by the wall
+// cells). Bound: eps is stored next to 1, so 1 - eps carries up to 2^-52 per cell, 2^-52 of
+// the box's volume in all (1e-19 m^3; one particle is 1.8e-13 m^3).
+TEST(GradedCoupling, VoidFractionKeepsTheSolidVolume) {
+  const gas::Grid g = graded_still_air(false)->grid();
+  const ParticleStore p = falling_cloud(0.0005, 0.03);
+  double volume = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    volume += 4.0 / 3.0 * M_PI * std::pow(static_cast<double>(p.radius[i]), 3);
+  for (auto method :
+       {coupling::VoidFractionMethod::cell_counting, coupling::VoidFractionMethod::smoothed}) {
+    coupling::ParticleDeposit deposit;
+    gas::Field eps = gas::make_field(g);
+    deposit.void_fraction(g, p, method, eps);
+    double solid = 0.0;
+    for (int k = 1; k <= g.nz(); ++k)
+      for (int j = 1; j <= g.ny(); ++j)
+        for (int i = 1; i <= g.nx(); ++i)
+          solid += (1.0 - eps[g.index(i, j, k)]) * g.cell_volume(i, j, k);
+    std::printf(
+        "graded, %s: solid volume %.17g m^3, particles %.17g m^3\n",
+        method == coupling::VoidFractionMethod::smoothed ? "cloud-in-cell" : "cell counting", solid,
+        volume);
+    EXPECT_NEAR(solid, volume, std::ldexp(g.size[0] * g.size[1] * g.size[2], -52));
+  }
+}
+
+// The exchange balances on graded cells as on uniform ones (the bound of
+// expect_exchange_balances): the deposit divides each face's sums by that face's own control
+// volume and interphase_force_on_gas multiplies by the same one. With the cell's velocity, and
+// with the wall law, the dispersion, the drag's wall correction and cloud-in-cell on the
+// k-epsilon gas, a cloud reaching into the thin cells of the floor.
+TEST(GradedCoupling, ExchangeBalancesToRoundOff) {
+  {
+    coupling::CouplingSettings s;
+    s.dem_steps_per_gas_step = 50;
+    coupling::CoupledSystem sys(std::make_unique<DemSystem>(dem_config({0.06, 0.06, 0.12}, -9.81),
+                                                            falling_cloud(0.001, 0.09)),
+                                graded_still_air(false), s);
+    expect_exchange_balances(sys);
+  }
+  coupling::CouplingSettings s;
+  s.dem_steps_per_gas_step = 50;
+  s.gas_velocity = coupling::GasVelocityAtParticle::wall_law;
+  s.void_fraction = coupling::VoidFractionMethod::smoothed;
+  s.dispersion = {.model = coupling::DispersionModel::eddy_interaction,
+                  .drift_correction = true,
+                  .wall_damping = true};
+  s.wall_drag_correction = true;
+  coupling::CoupledSystem sys(std::make_unique<DemSystem>(dem_config({0.06, 0.06, 0.12}, -9.81),
+                                                          falling_cloud(0.001, 0.03)),
+                              graded_still_air(true), s);
   expect_exchange_balances(sys);
 }
 
