@@ -806,6 +806,12 @@ TEST(NearWallKeys, SwitchesReadAndBadCombinationsAreRefused) {
       {{"coupling.dispersion=\"random_walk\""}, "coupling.dispersion"},
       {{"coupling.saffman_lift=1"}, "coupling.saffman_lift"},
       {{"coupling.mode=\"frozn\""}, "coupling.mode"},
+      // Graded cells (docs/gas.md): no diffusion smoothing on them, and no parcel (560 um
+      // here) wider than the smallest cell.
+      {{"grid.grading.z.first_cell=0.001", "coupling.void_fraction=\"diffusion\"",
+        "coupling.diffusion_bandwidth=0.004"},
+       "coupling.void_fraction"},
+      {{"grid.grading.z.first_cell=0.0005"}, "coupling.void_fraction"},
   };
   for (const auto& [sets, key] : bad) {
     const std::string message = refusal(sets);
