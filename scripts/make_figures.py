@@ -137,8 +137,11 @@ def tlabel(t):
 
 
 def grid_edges(h5):
-    """Cell edges in x, y, z [m] from /gas/grid (nx, ny, nz order)."""
+    """Cell edges in x, y, z [m] from /gas/grid (nx, ny, nz order): a graded grid's node
+    coordinates x, y, z, else origin + i * spacing."""
     try:
+        if all(f"gas/grid/{a}" in h5 for a in "xyz"):
+            return [np.asarray(h5[f"gas/grid/{a}"][()], dtype=float) for a in "xyz"]
         cells = np.asarray(h5["gas/grid/cells"][()]).astype(int)
         spacing = np.asarray(h5["gas/grid/spacing"][()], dtype=float)
         origin = np.asarray(h5["gas/grid/origin"][()], dtype=float)

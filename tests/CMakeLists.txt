@@ -76,9 +76,11 @@ pollen_test(test_coupling LABEL coupling SOURCES verification/test_coupling.cpp
 # The fluidised beds (about 1e8 particle-steps) and the reduced paper cases.
 pollen_test(test_coupling_long LABEL coupling long SOURCES verification/test_fluidised_bed.cpp
   verification/test_coupled_cases.cpp)
-# HDF5 + XDMF output; the test reads the file back through the HDF5 C API itself.
+# HDF5 + XDMF output; the test reads the file back through the HDF5 C API itself. Also the
+# output of graded grids (node coordinates, the XDMF RectMesh, the plane maps' graded bins).
 pollen_test(test_output LABEL io SOURCES verification/test_output.cpp
-  verification/test_output_resume.cpp)
+  verification/test_output_resume.cpp
+  verification/test_output_graded.cpp)
 target_link_libraries(test_output PRIVATE HDF5::HDF5)
 
 # `pollen run --restart` end to end: the continued run's outputs equal the uninterrupted run's.

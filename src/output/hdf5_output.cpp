@@ -66,6 +66,18 @@ int snapshot_file_index(const std::string& name, const std::string& stem) {
 }
 
 constexpr const char* kGrid = "/gas/grid";
+// The datasets of a graded grid's node (face) coordinates in kGrid, per axis.
+constexpr const char* kNodeNames[3] = {"x", "y", "z"};
+
+// Per axis the face coordinates 0 .. size of a graded grid (a uniform axis of it too: the
+// XDMF RectMesh needs all three); none for a uniform grid, whose spacing says it all.
+std::array<std::vector<double>, 3> node_coordinates(const gas::Grid& g) {
+  std::array<std::vector<double>, 3> nodes;
+  if (g.uniform()) return nodes;
+  for (int a = 0; a < 3; ++a)
+    for (int i = 0; i <= g.cells[a]; ++i) nodes[a].push_back(g.face(a, i));
+  return nodes;
+}
 
 }  // namespace
 
@@ -87,6 +99,7 @@ struct Hdf5Output::Impl {
   bool has_grid = false;
   std::array<int, 3> grid_cells{};
   std::array<double, 3> grid_spacing{};
+  std::array<std::vector<double>, 3> grid_nodes;  // node_coordinates(); empty: uniform
   XdmfIndex index;
   // The snapshot being written (-1: none), its file open as <file>.tmp.
   int open = -1;
@@ -202,11 +215,33 @@ struct Hdf5Output::Impl {
       index.spacing[a] = spacing[a];
       index.origin[a] = origin[a];
     }
+    const auto nodes = read_nodes(f, at);
+    index.node_group = nodes[0].empty() ? "" : kGrid;
     if (!has_grid) {
       has_grid = true;
       grid_cells = index.cells;
       grid_spacing = index.spacing;
+      grid_nodes = nodes;
     }
+  }
+  // The node coordinates of a graded grid; none from a uniform grid's file (and from files
+  // written before graded grids, which were all uniform).
+  std::array<std::vector<double>, 3> read_nodes(hid_t f, const Hdf5Place& at) const {
+    std::array<std::vector<double>, 3> nodes;
+    int present = 0;
+    for (const char* name : kNodeNames)
+      present += H5Lexists(f, (std::string(kGrid) + "/" + name).c_str(), H5P_DEFAULT) > 0;
+    if (present == 0) return nodes;
+    if (present != 3)
+      throw std::runtime_error(at.prefix + "/gas/grid holds node coordinates for some axes only");
+    for (int a = 0; a < 3; ++a) {
+      const std::string path = std::string(kGrid) + "/" + kNodeNames[a];
+      read_dataset(f, path, H5T_NATIVE_DOUBLE, nodes[a], at);
+      if (nodes[a].size() != std::size_t(index.cells[a]) + 1)
+        throw std::runtime_error(fmt::format("{}{} holds {} values, the grid has {} cells",
+                                             at.prefix, path, nodes[a].size(), index.cells[a]));
+    }
+    return nodes;
   }
 
   // The file of snapshot `i`, open for writing (publishing the one open before).
@@ -276,6 +311,8 @@ struct Hdf5Output::Impl {
     Handle grp = create_group(file, kGrid, at);
     const std::vector<hsize_t> three{3};
     const std::array<int, 3> cells = g.cells;
+    // On a graded axis `spacing` is its largest cell (Grid::spacing); its geometry is in the
+    // node coordinates written below.
     const std::array<double, 3> spacing{g.dx(), g.dy(), g.dz()}, origin{0.0, 0.0, 0.0};
     write_dataset(grp.get(), kGrid, "cells", H5T_STD_I32LE, H5T_NATIVE_INT, three, cells.data(),
                   "1", at);
@@ -283,6 +320,11 @@ struct Hdf5Output::Impl {
                   spacing.data(), "m", at);
     write_dataset(grp.get(), kGrid, "origin", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, three,
                   origin.data(), "m", at);
+    const auto nodes = node_coordinates(g);
+    for (int a = 0; a < 3; ++a)
+      if (!nodes[a].empty())
+        write_dataset(grp.get(), kGrid, kNodeNames[a], H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
+                      {hsize_t(nodes[a].size())}, nodes[a].data(), "m", at);
   }
 
   // The run file, rewritten whole: root attributes, the links, the series.
@@ -399,11 +441,13 @@ void Hdf5Output::write_gas(int index, double t, const gas::Grid& g, const gas::G
       m.fail_plain(fmt::format("{}: field {} has {} values, the grid needs {}", name, field,
                                values->size(), padded));
   const std::array<double, 3> spacing{g.dx(), g.dy(), g.dz()};
+  auto nodes = node_coordinates(g);
   if (!m.has_grid) {
     m.has_grid = true;
     m.grid_cells = g.cells;
     m.grid_spacing = spacing;
-  } else if (g.cells != m.grid_cells || spacing != m.grid_spacing) {
+    m.grid_nodes = std::move(nodes);
+  } else if (g.cells != m.grid_cells || spacing != m.grid_spacing || nodes != m.grid_nodes) {
     m.fail_plain(name + ": the grid differs from /gas/grid");
   }
 

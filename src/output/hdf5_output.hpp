@@ -76,8 +76,9 @@ class Hdf5Output {
 
   /// Writes /gas/NNNNN (index zero-padded to 5 digits) with attribute `time` [s]: the interior
   /// cells' velocity (faces averaged to centres), `pressure` (pass the real pressure,
-  /// GasSolver::static_pressure()), k, epsilon, void and solid fraction, and /gas/grid (the
-  /// first snapshot's is linked; later grids must match it). Into snapshot `index`'s file:
+  /// GasSolver::static_pressure()), k, epsilon, void and solid fraction, and /gas/grid (a
+  /// graded grid's with its node coordinates x, y, z; the first snapshot's is linked; later
+  /// grids must match it, coordinates included). Into snapshot `index`'s file:
   /// a call with another index than the open snapshot's publishes that one first.
   void write_gas(int index, double t, const gas::Grid& grid, const gas::GasFields& fields,
                  const gas::Field& pressure);

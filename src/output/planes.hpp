@@ -1,14 +1,16 @@
 #pragma once
 // Plane maps like the paper's Tables 2 and 3 and Figs. 3 and 4: on a plane normal to y (XZ)
 // or to x (YZ), binned by the gas cells of the plane's two axes, over a slab one gas cell
-// thick centred on the plane:
+// thick centred on the plane (the cell holding the plane; on a face, the cell above it):
 //   solid_fraction     parcel volume with its centre in the bin / bin volume [1]
 //   particle_velocity  mean velocity of those particles [m/s] (0 where the bin is empty)
 //   count              particles (parcels) in the bin
 //   gas_velocity       the gas velocity interpolated (probes.hpp) at the bin's centre on the
 //                      plane [m/s]
 // A parcel's volume is that of the real particles it stands for, so the solid fraction needs
-// no coarse-graining factor.
+// no coarse-graining factor. On a graded grid the bins are the graded cells: each bin's volume
+// is the slab thickness times its own two widths, and a particle is binned by the face
+// coordinates, so the solid volume summed over the bins is that of the particles in the slab.
 #include <vector>
 
 #include "src/gas/fields.hpp"

@@ -2,7 +2,9 @@
 //   - XDMF orders array dimensions slowest first, as HDF5 does: a gas field is "nz ny nx";
 //   - 3DCoRectMesh counts nodes, so its Dimensions are those of the cell corners
 //     (nz + 1, ny + 1, nx + 1), and the cell-centred fields attach with Center="Cell";
-//   - ORIGIN_DXDYDZ lists origin and spacing in the same slowest-first order, z y x.
+//   - ORIGIN_DXDYDZ lists origin and spacing in the same slowest-first order, z y x;
+//   - a graded grid is a 3DRectMesh (same node Dimensions, z y x) whose VXVYVZ geometry lists
+//     its three node-coordinate arrays in the opposite order, x then y then z.
 #include "src/output/xdmf.hpp"
 
 #include <fmt/format.h>
@@ -59,13 +61,9 @@ void attribute(std::string& out, const std::string& name, const char* kind, cons
   out += "        </Attribute>\n";
 }
 
-void gas_grid(std::string& out, const XdmfIndex& idx, const XdmfSnapshot& s) {
+// Topology and geometry of a uniform grid: nodes i h from the origin.
+void co_rect_mesh(std::string& out, const XdmfIndex& idx) {
   const auto& n = idx.cells;
-  const std::string cells = fmt::format("{} {} {}", n[2], n[1], n[0]);
-  const std::string h5 = idx.h5_name + ":" + s.group + "/";
-  out +=
-      fmt::format("      <Grid Name=\"gas_{}\" GridType=\"Uniform\">\n", xml_escape(leaf(s.group)));
-  out += fmt::format("        <Time Value=\"{}\"/>\n", s.time);
   out += fmt::format("        <Topology TopologyType=\"3DCoRectMesh\" Dimensions=\"{} {} {}\"/>\n",
                      n[2] + 1, n[1] + 1, n[0] + 1);
   out += "        <Geometry GeometryType=\"ORIGIN_DXDYDZ\">\n";
@@ -78,6 +76,33 @@ void gas_grid(std::string& out, const XdmfIndex& idx, const XdmfSnapshot& s) {
       "Precision=\"8\" Format=\"XML\">{} {} {}</DataItem>\n",
       idx.spacing[2], idx.spacing[1], idx.spacing[0]);
   out += "        </Geometry>\n";
+}
+
+// Topology and geometry of a graded grid: each axis its own node coordinates, read from the
+// HDF5 file (one copy for all snapshots, where inline text would repeat them in each).
+void rect_mesh(std::string& out, const XdmfIndex& idx) {
+  const auto& n = idx.cells;
+  out += fmt::format("        <Topology TopologyType=\"3DRectMesh\" Dimensions=\"{} {} {}\"/>\n",
+                     n[2] + 1, n[1] + 1, n[0] + 1);
+  out += "        <Geometry GeometryType=\"VXVYVZ\">\n";
+  const std::string h5 = idx.h5_name + ":" + idx.node_group + "/";
+  const char* names[] = {"x", "y", "z"};
+  for (int a = 0; a < 3; ++a)
+    hdf_item(out, "          ", fmt::format("{}", n[a] + 1), "Float", 8, h5 + names[a]);
+  out += "        </Geometry>\n";
+}
+
+void gas_grid(std::string& out, const XdmfIndex& idx, const XdmfSnapshot& s) {
+  const auto& n = idx.cells;
+  const std::string cells = fmt::format("{} {} {}", n[2], n[1], n[0]);
+  const std::string h5 = idx.h5_name + ":" + s.group + "/";
+  out +=
+      fmt::format("      <Grid Name=\"gas_{}\" GridType=\"Uniform\">\n", xml_escape(leaf(s.group)));
+  out += fmt::format("        <Time Value=\"{}\"/>\n", s.time);
+  if (idx.node_group.empty())
+    co_rect_mesh(out, idx);
+  else
+    rect_mesh(out, idx);
   attribute(out, "velocity", "Vector", "Cell", cells + " 3", "Float", 8, h5 + "velocity");
   for (const char* f : {"pressure", "k", "epsilon", "void_fraction", "solid_fraction"})
     attribute(out, f, "Scalar", "Cell", cells, "Float", 8, h5 + f);

@@ -29,12 +29,17 @@ struct XdmfIndex {
   std::array<int, 3> cells{0, 0, 0};
   std::array<double, 3> spacing{0.0, 0.0, 0.0};
   std::array<double, 3> origin{0.0, 0.0, 0.0};
+  // A graded grid: the HDF5 group holding its node (face) coordinates, datasets x, y, z of
+  // nx + 1, ny + 1, nz + 1 values, for a 3DRectMesh; empty for a uniform grid (3DCoRectMesh
+  // from origin and spacing).
+  std::string node_group;
   std::vector<XdmfSnapshot> gas;
   std::vector<XdmfSnapshot> particles;
 };
 
 /// The .xmf text for `index`: a temporal collection of the gas grids (3DCoRectMesh over the
-/// cell nodes, cell-centred attributes) and one of the particle snapshots (Polyvertex).
+/// cell nodes, or 3DRectMesh with VXVYVZ geometry on a graded grid; cell-centred attributes)
+/// and one of the particle snapshots (Polyvertex).
 std::string xdmf_text(const XdmfIndex& index);
 
 /// Writes xdmf_text(index) to `path` through `path`.tmp and a rename.
