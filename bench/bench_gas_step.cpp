@@ -115,9 +115,12 @@ void BM_DiffusionSmoothing(benchmark::State& st) {
   for (std::size_t f = 0; f < fields.size(); ++f)
     for (std::size_t i = 0; i < fields[f].size(); ++i) fields[f][i] = double((i * 7 + f) % 13);
   for (auto _ : st) {
-    smoothing.apply({&fields[0]});                                      // the solid volume
-    smoothing.apply({&fields[1], &fields[2], &fields[3], &fields[4]});  // K and E
-    smoothing.apply({&fields[5], &fields[6], &fields[7]});              // the seen velocity
+    smoothing.apply(coupling::DiffusionSmoothing::Content::amounts,
+                    {&fields[0]});  // the solid volume
+    smoothing.apply(coupling::DiffusionSmoothing::Content::amounts,
+                    {&fields[1], &fields[2], &fields[3], &fields[4]});  // K and E
+    smoothing.apply(coupling::DiffusionSmoothing::Content::values,
+                    {&fields[5], &fields[6], &fields[7]});  // the seen velocity
     benchmark::DoNotOptimize(fields[0][g.index(1, 1, 1)]);
   }
   st.counters["cells"] = double(g.interior_cells());

@@ -147,7 +147,8 @@ void CoupledSystem::smooth_seen_velocity() {
     gas::for_each_cell(g,
                        [&](const gas::Cell&, std::size_t i) { seen[i] = 0.5 * (u[i - s] + u[i]); });
   }
-  m_smoothing->apply({&m_seen_velocity[0], &m_seen_velocity[1], &m_seen_velocity[2]});
+  m_smoothing->apply(DiffusionSmoothing::Content::values,
+                     {&m_seen_velocity[0], &m_seen_velocity[1], &m_seen_velocity[2]});
   m_seen_velocity_current = true;
 }
 
@@ -161,7 +162,7 @@ void CoupledSystem::deposit_smoothed_drag() {
   auto& K = f.interphase_drag;
   auto& E = f.interphase_force;
   m_deposit.drag_on_faces(g, p, p.drag_coefficient, stencil(), K, E, offsets(), drag_factors());
-  m_smoothing->apply({&K[0], &E[0], &E[1], &E[2]});
+  m_smoothing->apply(DiffusionSmoothing::Content::amounts, {&K[0], &E[0], &E[1], &E[2]});
   const gas::Field cell_k = K[0];
   for (int a = 0; a < 3; ++a) {
     const gas::Field cell_e = E[a];
@@ -174,8 +175,11 @@ void CoupledSystem::deposit_smoothed_drag() {
       for (int j = lo[1]; j <= g.ny(); ++j)
         for (int i = lo[0]; i <= g.nx(); ++i) {
           const std::size_t at = g.index(i, j, k);
-          K[a][at] = 0.5 * (cell_k[at] + cell_k[at + s]);
-          E[a][at] = 0.5 * (cell_e[at] + cell_e[at + s]);
+          // Graded cells: the cells held amounts (drag_on_faces), each face's share is one
+          // per unit volume of its own control volume.
+          const double inv = g.uniform() ? 1.0 : 1.0 / g.face_volume(a, i, j, k);
+          K[a][at] = 0.5 * (cell_k[at] + cell_k[at + s]) * inv;
+          E[a][at] = 0.5 * (cell_e[at] + cell_e[at + s]) * inv;
         }
   }
 }

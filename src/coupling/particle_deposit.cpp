@@ -63,7 +63,9 @@ double ParticleDeposit::void_fraction(const gas::Grid& g, const ParticleStore& p
     }
   });
   reduce_chunks(m_chunk_sums, cells, 1, 0, eps);
-  if (smoothing) smoothing->apply({&eps});  // the volumes: their total is conserved
+  if (smoothing)
+    smoothing->apply(DiffusionSmoothing::Content::amounts,
+                     {&eps});  // the volumes: their total is conserved
   double smallest = 1.0;
   for (int k = 1; k <= g.nz(); ++k)
     for (int j = 1; j <= g.ny(); ++j)

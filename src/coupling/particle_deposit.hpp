@@ -110,7 +110,9 @@ void ParticleDeposit::drag_on_faces(const gas::Grid& g, const ParticleStore& p,
   for (std::size_t a = 0; a < 3; ++a) {
     reduce_chunks(m_chunk_sums, cells, 6, a, K[a]);
     reduce_chunks(m_chunk_sums, cells, 6, 3 + a, E[a]);
-    if (!g.uniform()) per_face_volume(g, static_cast<int>(a), K[a], E[a]);
+    // A stencil onto cells (the diffusion's own cell) leaves amounts per cell, which its
+    // caller smooths and hands to the faces (CoupledSystem::deposit_smoothed_drag).
+    if (!g.uniform() && !stencil.own_cell) per_face_volume(g, static_cast<int>(a), K[a], E[a]);
   }
 }
 

@@ -64,12 +64,6 @@ void read_diffusion_smoothing(CaseFile& f, const CoupledCase& c, CouplingSetting
     if (f.has("coupling.diffusion_steps")) f.integer("coupling.diffusion_steps", 2, 1, 1000);
     return;
   }
-  // The smoothing's line solves take one spacing per axis (NeumannLineSolver): on graded
-  // cells they would neither conserve the deposited volume nor give the stated kernel.
-  if (!c.gas.grid.uniform())
-    f.fail("coupling.void_fraction",
-           "\"diffusion\" needs uniform gas cells (its smoothing assumes one spacing per "
-           "axis); on a graded grid (grid.grading) use \"cell_counting\" or \"smoothed\"");
   if (!f.has("coupling.diffusion_bandwidth"))
     f.fail("coupling.diffusion_bandwidth",
            "is required with coupling.void_fraction = \"diffusion\": the smoothing length b "

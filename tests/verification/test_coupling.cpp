@@ -234,15 +234,26 @@ TEST(GradedCoupling, VoidFractionKeepsTheSolidVolume) {
 
 // The exchange balances on graded cells as on uniform ones (the bound of
 // expect_exchange_balances): the deposit divides each face's sums by that face's own control
-// volume and interphase_force_on_gas multiplies by the same one. With the cell's velocity, and
-// with the wall law, the dispersion, the drag's wall correction and cloud-in-cell on the
-// k-epsilon gas, a cloud reaching into the thin cells of the floor.
+// volume and interphase_force_on_gas multiplies by the same one. With the cell's velocity,
+// with the diffusion smoothing, and with the wall law, the dispersion, the drag's wall
+// correction and cloud-in-cell on the k-epsilon gas, a cloud reaching into the thin cells of
+// the floor.
 TEST(GradedCoupling, ExchangeBalancesToRoundOff) {
   {
     coupling::CouplingSettings s;
     s.dem_steps_per_gas_step = 50;
     coupling::CoupledSystem sys(std::make_unique<DemSystem>(dem_config({0.06, 0.06, 0.12}, -9.81),
                                                             falling_cloud(0.001, 0.09)),
+                                graded_still_air(false), s);
+    expect_exchange_balances(sys);
+  }
+  {  // the diffusion smoothing: M u seen, M^T of the drag per cell to the gas
+    coupling::CouplingSettings s;
+    s.dem_steps_per_gas_step = 50;
+    s.void_fraction = coupling::VoidFractionMethod::diffusion;
+    s.diffusion.bandwidth = 0.03;
+    coupling::CoupledSystem sys(std::make_unique<DemSystem>(dem_config({0.06, 0.06, 0.12}, -9.81),
+                                                            falling_cloud(0.001, 0.03)),
                                 graded_still_air(false), s);
     expect_exchange_balances(sys);
   }

@@ -22,6 +22,7 @@
 #include "src/coupling/gas_velocity_stencil.hpp"
 #include "src/coupling/turbulent_dispersion.hpp"
 #include "src/coupling/wall_law_factors.hpp"
+#include "src/gas/graded_axis.hpp"
 #include "src/io/coupled_case.hpp"
 #include "src/util/random.hpp"
 #include "tests/gas_support.hpp"
@@ -224,7 +225,8 @@ TEST(DiffusionSmoothing, PointSourceSpreadsAsTheGaussian) {
   const gas::Grid g = cube_grid(n, h);
   gas::Field phi = gas::make_field(g);
   phi[g.index(mid, mid, mid)] = 1.0;
-  coupling::DiffusionSmoothing(g, {.bandwidth = b, .steps = 32}).apply({&phi});
+  coupling::DiffusionSmoothing(g, {.bandwidth = b, .steps = 32})
+      .apply(coupling::DiffusionSmoothing::Content::amounts, {&phi});
   const double variance = 0.5 * b * b;
   std::array<std::vector<double>, 3> marginal;
   for (auto& m : marginal) m.assign(n + 1, 0.0);
@@ -274,8 +276,10 @@ TEST(DiffusionSmoothing, SourceNextToAWallMirrors) {
   gas::Field near = gas::make_field(wall), far = gas::make_field(free);
   near[wall.index(1, 1, 1)] = 1.0;
   far[free.index(41, 1, 1)] = 1.0;
-  coupling::DiffusionSmoothing(wall, {.bandwidth = b, .steps = 16}).apply({&near});
-  coupling::DiffusionSmoothing(free, {.bandwidth = b, .steps = 16}).apply({&far});
+  coupling::DiffusionSmoothing(wall, {.bandwidth = b, .steps = 16})
+      .apply(coupling::DiffusionSmoothing::Content::amounts, {&near});
+  coupling::DiffusionSmoothing(free, {.bandwidth = b, .steps = 16})
+      .apply(coupling::DiffusionSmoothing::Content::amounts, {&far});
   // Cell i of the wall grid is i - 1 cells from the source and i cells from its image.
   for (int i = 1; i <= 20; ++i) {
     const double mirrored = far[free.index(41 + i - 1, 1, 1)] + far[free.index(41 + i, 1, 1)];
@@ -310,6 +314,45 @@ TEST(DiffusionSmoothing, SolidVolumeIsConserved) {
         solid += (1.0 - eps[g.index(i, j, k)]) * g.uniform_cell_volume();
   std::printf("solid volume: smoothed %.17g m^3, particles %.17g m^3\n", solid, volume);
   EXPECT_NEAR(solid, volume, 1e-12 * volume);
+}
+
+// Graded cells (kernels/coupling/diffusion_smoothing.hpp, "Graded cells"): a line of cells
+// graded from 0.25 mm at its walls (growth 1.1) to 2 mm, 80 mm long. Amounts keep their total
+// and values a constant to round-off (1e-13: the columns and rows of the finite-volume matrix);
+// a unit amount put in the cell 8 mm from a wall, where the widths change by 10 % per cell,
+// spreads with the second moment b^2 / 2 of the Gaussian, b = 2 mm (the wall 5.7 sigma away):
+// the finite-volume diffusion adds 2 dtau per step where widths are even and departs by the
+// widths' curvature, (w_{j-1} + w_{j+1}) / (2 w_j) - 1 = 0.5 % here; tolerance 2 %.
+TEST(DiffusionSmoothing, GradedCellsKeepTotalsConstantsAndTheSpread) {
+  gas::Grid g;
+  g.cells = {40, 1, 1};
+  g.size = {0.08, 1e-3, 1e-3};
+  g.set_faces(0, gas::graded_faces(0.08, 40, {.first_cell = 2.5e-4, .growth = 1.1}));
+  const int n = g.nx();
+  const double b = 2e-3;
+  const coupling::DiffusionSmoothing smoothing(g, {.bandwidth = b, .steps = 32});
+  int source = 1;
+  while (g.face(0, source) <= 8e-3) ++source;
+  gas::Field amount = gas::make_field(g), value = gas::make_field(g);
+  amount[g.index(source, 1, 1)] = 1.0;
+  for (int i = 1; i <= n; ++i) value[g.index(i, 1, 1)] = 0.37;
+  smoothing.apply(coupling::DiffusionSmoothing::Content::amounts, {&amount});
+  smoothing.apply(coupling::DiffusionSmoothing::Content::values, {&value});
+  double total = 0.0, second = 0.0, worst = 0.0;
+  const double x0 = g.centre(0, source);
+  for (int i = 1; i <= n; ++i) {
+    const double a = amount[g.index(i, 1, 1)], x = g.centre(0, i) - x0;
+    total += a;
+    second += a * x * x;
+    worst = std::max(worst, std::abs(value[g.index(i, 1, 1)] - 0.37));
+  }
+  std::printf(
+      "graded: %d cells, source at %.4g mm (width %.4g mm); total %.17g, second moment "
+      "%.6g m^2 (b^2/2 = %.6g), constant kept to %.3g\n",
+      n, 1e3 * x0, 1e3 * g.width(0, source), total, second, 0.5 * b * b, worst);
+  EXPECT_NEAR(total, 1.0, 1e-13);
+  EXPECT_LT(worst, 1e-13);
+  EXPECT_NEAR(second / (0.5 * b * b), 1.0, 0.02);
 }
 
 // --- coupling.dispersion = "eddy_interaction" (Gosman & Ioannides 1983;
@@ -806,11 +849,7 @@ TEST(NearWallKeys, SwitchesReadAndBadCombinationsAreRefused) {
       {{"coupling.dispersion=\"random_walk\""}, "coupling.dispersion"},
       {{"coupling.saffman_lift=1"}, "coupling.saffman_lift"},
       {{"coupling.mode=\"frozn\""}, "coupling.mode"},
-      // Graded cells (docs/gas.md): no diffusion smoothing on them, and no parcel (560 um
-      // here) wider than the smallest cell.
-      {{"grid.grading.z.first_cell=0.001", "coupling.void_fraction=\"diffusion\"",
-        "coupling.diffusion_bandwidth=0.004"},
-       "coupling.void_fraction"},
+      // Graded cells (docs/gas.md): no parcel (560 um here) wider than the smallest cell.
       {{"grid.grading.z.first_cell=0.0005"}, "coupling.void_fraction"},
   };
   for (const auto& [sets, key] : bad) {
