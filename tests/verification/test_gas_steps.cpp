@@ -27,14 +27,15 @@ TEST(GasSteps, EveryConvergedTransientStepIsDivergenceFree) {
   }
 }
 
-// 30 steady iterations of the paper box with 1, 2 and 3 threads: every field bit for bit the
-// same. `sets` picks the grid (uniform, or graded with its line relaxation).
+// Ten steady iterations of the paper box with 1, 2 and 3 threads: every field bit for
+// bit the same. `sets` picks the grid (uniform, or graded with its line relaxation). Ten:
+// every kernel of the gas step runs in each iteration, and the sanitizer builds run these.
 void expect_bitwise_for_any_thread_count(const std::vector<std::string>& sets) {
   std::vector<gas::GasFields> results;
   for (int threads : {1, 2, 3}) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
     test::GasRun run = test::make_gas_run(test::shipped_case("cases/gas/paper_box.toml"), sets);
-    for (int it = 0; it < 30; ++it) run.solver->iterate_steady();
+    for (int it = 0; it < 10; ++it) run.solver->iterate_steady();
     results.push_back(run.solver->fields());
   }
   for (std::size_t r = 1; r < results.size(); ++r) {
@@ -56,7 +57,7 @@ TEST(GasSteps, BitwiseEqualForAnyThreadCount) {
 }
 
 // Graded in y and z (lines along both) with the two-layer wall treatment, on 8 mm cells away
-// from the walls (kept small for the sanitizer builds).
+// from the walls.
 TEST(GasSteps, GradedBitwiseEqualForAnyThreadCount) {
   expect_bitwise_for_any_thread_count(
       {"gas.max_iterations=30", "grid.cells=[25, 10, 10]", "grid.grading.z.first_cell=1e-3",
