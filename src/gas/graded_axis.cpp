@@ -44,7 +44,9 @@ void Grid::set_faces(int axis, std::vector<double> f) {
   cells[a] = static_cast<int>(f.size()) - 1;
   double smallest = size[a];
   for (std::size_t i = 1; i < f.size(); ++i) smallest = std::min(smallest, f[i] - f[i - 1]);
-  const auto bins = static_cast<std::size_t>(std::min(std::ceil(size[a] / smallest), 1048576.0));
+  const double ratio = size[a] / smallest;  // not finite or below 1 only for a refused grading
+  const auto bins =
+      static_cast<std::size_t>(ratio >= 1.0 && ratio < 1048576.0 ? std::ceil(ratio) : 1048576.0);
   inv_bin[a] = static_cast<double>(bins) / size[a];
   bin_cell[a].resize(bins);
   for (std::size_t b = 0; b < bins; ++b) {

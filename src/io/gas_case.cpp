@@ -51,6 +51,13 @@ Grid read_grid(CaseFile& f) {
              fmt::format("must lie in (0, {}) m, below the spacing grid.size / grid.cells of "
                          "the cells it grades towards",
                          h_core));
+    // Face coordinates are doubles up to the box size: a cell much thinner than that keeps
+    // its width only to ulp(size) (next to the far wall, none at all).
+    if (grading.first_cell < 1e-9 * g.size[a])
+      f.fail(table + ".first_cell",
+             fmt::format("{} m is below 1e-9 of the box edge ({} m): such a cell's width would "
+                         "be lost to round-off in its face coordinates",
+                         grading.first_cell, g.size[a]));
     grading.growth = f.number(table + ".growth", 1.2, 1.0, 2.0);
     if (!(grading.growth > 1.0))
       f.fail(table + ".growth", "must exceed 1 (the ratio of neighbouring cells), at most 2");

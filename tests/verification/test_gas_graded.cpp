@@ -68,7 +68,8 @@ TEST(TwoLayer, SpaldingThroughANodeHasTheWallLimits) {
   EXPECT_NEAR(gas::spalding_wall_production(1.0, nu, y, u_plus, c), expected, 1e-2 * expected);
 }
 
-// The grading keys: each bad value fails naming its key; a coupled case refuses grading.
+// The grading keys: each bad value fails naming its key; a coupled case refuses cells thinner
+// than its parcels.
 std::string gas_case_error(const std::string& file, const std::vector<std::string>& sets,
                            bool coupled = false) {
   try {
@@ -102,11 +103,15 @@ TEST(GradedAxis, BadGradingKeysAreErrorsNamingTheKey) {
            "grid.grading.y.first_cell");  // 2 x 2,400 cells: more than 2048 along an axis
   fails_at({"grid.grading.y.first_cell=1e-300", "grid.grading.y.growth=1.0000000001"},
            "grid.grading.y.first_cell");
+  fails_at({"grid.grading.y.first_cell=1e-300", "grid.grading.y.growth=2.0"},
+           "grid.grading.y.first_cell");  // few cells, but widths below round-off
   fails_at({"gas.turbulence=\"laminar\""}, "gas.wall_treatment");
   EXPECT_EQ(gas_case_error(channel, {}), "");
+  // A coupled case takes graded cells no thinner than its parcels (560 um in the demo).
   const std::string coupled =
       gas_case_error("cases/demo.toml", {"grid.grading.z.first_cell=5e-4"}, true);
-  EXPECT_NE(coupled.find("key 'grid.grading'"), std::string::npos) << coupled;
+  EXPECT_NE(coupled.find("key 'coupling.void_fraction'"), std::string::npos) << coupled;
+  EXPECT_EQ(gas_case_error("cases/demo.toml", {"grid.grading.z.first_cell=1e-3"}, true), "");
 }
 
 }  // namespace
