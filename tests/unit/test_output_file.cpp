@@ -17,6 +17,7 @@
 #include "src/util/output_error.hpp"
 #include "src/util/output_file.hpp"
 #include "src/util/write_text.hpp"
+#include "tests/io_test_support.hpp"
 
 namespace pollen {
 namespace {
@@ -24,19 +25,10 @@ namespace {
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
+using test::read_text;
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "pollen_output_file_test" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return test::fresh_dir("pollen_output_file_test", name);
 }
 
 // The message of the OutputError f throws ("no OutputError" if none).

@@ -87,13 +87,29 @@ ParticleStore falling_cloud(double z_lo, double z_span) {
   return p;
 }
 
+// The exchange for a cloud falling_cloud(z_lo, z_span) in `gas` under settings `s`.
+void expect_cloud_exchange_balances(const coupling::CouplingSettings& s,
+                                    std::unique_ptr<gas::GasSolver> gas, double z_lo,
+                                    double z_span) {
+  coupling::CoupledSystem sys(std::make_unique<DemSystem>(dem_config({0.06, 0.06, 0.12}, -9.81),
+                                                          falling_cloud(z_lo, z_span)),
+                              std::move(gas), s);
+  expect_exchange_balances(sys);
+}
+
+// The diffusion smoothing with b = 30 mm, 50 DEM steps per gas step.
+coupling::CouplingSettings diffusion_settings() {
+  coupling::CouplingSettings s;
+  s.dem_steps_per_gas_step = 50;
+  s.void_fraction = coupling::VoidFractionMethod::diffusion;
+  s.diffusion.bandwidth = 0.03;
+  return s;
+}
+
 TEST(CouplingMomentum, ExchangeBalancesToRoundOff) {
   coupling::CouplingSettings s;
   s.dem_steps_per_gas_step = 50;
-  coupling::CoupledSystem sys(
-      std::make_unique<DemSystem>(dem_config({0.06, 0.06, 0.12}, -9.81), falling_cloud(0.02, 0.09)),
-      still_air(), s);
-  expect_exchange_balances(sys);
+  expect_cloud_exchange_balances(s, still_air(), 0.02, 0.09);
 }
 
 std::unique_ptr<gas::GasSolver> turbulent_still_air() {
@@ -114,10 +130,7 @@ TEST(CouplingMomentum, WallLawExchangeBalancesToRoundOff) {
   coupling::CouplingSettings s;
   s.dem_steps_per_gas_step = 50;
   s.gas_velocity = coupling::GasVelocityAtParticle::wall_law;
-  coupling::CoupledSystem sys(std::make_unique<DemSystem>(dem_config({0.06, 0.06, 0.12}, -9.81),
-                                                          falling_cloud(0.001, 0.03)),
-                              turbulent_still_air(), s);
-  expect_exchange_balances(sys);
+  expect_cloud_exchange_balances(s, turbulent_still_air(), 0.001, 0.03);
 }
 
 // The same gas with the turbulent dispersion on (coupling.dispersion = "eddy_interaction",
@@ -125,7 +138,9 @@ TEST(CouplingMomentum, WallLawExchangeBalancesToRoundOff) {
 // correction of the drag, on top of the wall law: each particle sees u_g + u' + u_d, and the
 // deposit takes v_i minus that offset and the same per-axis wall factor, so the bound is the
 // same.
-TEST(CouplingMomentum, DispersionExchangeBalancesToRoundOff) {
+// The wall law, the dispersion with its drift correction and wall damping, and the drag's wall
+// correction, 50 DEM steps per gas step.
+coupling::CouplingSettings near_wall_settings() {
   coupling::CouplingSettings s;
   s.dem_steps_per_gas_step = 50;
   s.gas_velocity = coupling::GasVelocityAtParticle::wall_law;
@@ -133,10 +148,12 @@ TEST(CouplingMomentum, DispersionExchangeBalancesToRoundOff) {
                   .drift_correction = true,
                   .wall_damping = true};
   s.wall_drag_correction = true;
-  coupling::CoupledSystem sys(std::make_unique<DemSystem>(dem_config({0.06, 0.06, 0.12}, -9.81),
-                                                          falling_cloud(0.001, 0.03)),
-                              turbulent_still_air(), s);
-  expect_exchange_balances(sys);
+  return s;
+}
+
+TEST(CouplingMomentum, DispersionExchangeBalancesToRoundOff) {
+  const coupling::CouplingSettings s = near_wall_settings();
+  expect_cloud_exchange_balances(s, turbulent_still_air(), 0.001, 0.03);
 }
 
 // The same with coupling.void_fraction = "diffusion" (b = 30 mm over the 20 mm cells, so every
@@ -144,14 +161,8 @@ TEST(CouplingMomentum, DispersionExchangeBalancesToRoundOff) {
 // M^T D of the drag per cell (coupled_system.cpp), one map and its transpose, so the bound is
 // the same.
 TEST(CouplingMomentum, DiffusionExchangeBalancesToRoundOff) {
-  coupling::CouplingSettings s;
-  s.dem_steps_per_gas_step = 50;
-  s.void_fraction = coupling::VoidFractionMethod::diffusion;
-  s.diffusion.bandwidth = 0.03;
-  coupling::CoupledSystem sys(std::make_unique<DemSystem>(dem_config({0.06, 0.06, 0.12}, -9.81),
-                                                          falling_cloud(0.001, 0.03)),
-                              still_air(), s);
-  expect_exchange_balances(sys);
+  const coupling::CouplingSettings s = diffusion_settings();
+  expect_cloud_exchange_balances(s, still_air(), 0.001, 0.03);
 }
 
 // --- graded gas cells (grid.grading; docs/gas.md "Graded cells")
@@ -239,36 +250,14 @@ TEST(GradedCoupling, VoidFractionKeepsTheSolidVolume) {
 // correction and cloud-in-cell on the k-epsilon gas, a cloud reaching into the thin cells of
 // the floor.
 TEST(GradedCoupling, ExchangeBalancesToRoundOff) {
-  {
-    coupling::CouplingSettings s;
-    s.dem_steps_per_gas_step = 50;
-    coupling::CoupledSystem sys(std::make_unique<DemSystem>(dem_config({0.06, 0.06, 0.12}, -9.81),
-                                                            falling_cloud(0.001, 0.09)),
-                                graded_still_air(false), s);
-    expect_exchange_balances(sys);
-  }
-  {  // the diffusion smoothing: M u seen, M^T of the drag per cell to the gas
-    coupling::CouplingSettings s;
-    s.dem_steps_per_gas_step = 50;
-    s.void_fraction = coupling::VoidFractionMethod::diffusion;
-    s.diffusion.bandwidth = 0.03;
-    coupling::CoupledSystem sys(std::make_unique<DemSystem>(dem_config({0.06, 0.06, 0.12}, -9.81),
-                                                            falling_cloud(0.001, 0.03)),
-                                graded_still_air(false), s);
-    expect_exchange_balances(sys);
-  }
-  coupling::CouplingSettings s;
-  s.dem_steps_per_gas_step = 50;
-  s.gas_velocity = coupling::GasVelocityAtParticle::wall_law;
-  s.void_fraction = coupling::VoidFractionMethod::smoothed;
-  s.dispersion = {.model = coupling::DispersionModel::eddy_interaction,
-                  .drift_correction = true,
-                  .wall_damping = true};
-  s.wall_drag_correction = true;
-  coupling::CoupledSystem sys(std::make_unique<DemSystem>(dem_config({0.06, 0.06, 0.12}, -9.81),
-                                                          falling_cloud(0.001, 0.03)),
-                              graded_still_air(true), s);
-  expect_exchange_balances(sys);
+  coupling::CouplingSettings cell;
+  cell.dem_steps_per_gas_step = 50;
+  expect_cloud_exchange_balances(cell, graded_still_air(false), 0.001, 0.09);
+  // The diffusion smoothing: M u seen, M^T of the drag per cell to the gas.
+  expect_cloud_exchange_balances(diffusion_settings(), graded_still_air(false), 0.001, 0.03);
+  coupling::CouplingSettings near_wall = near_wall_settings();
+  near_wall.void_fraction = coupling::VoidFractionMethod::smoothed;
+  expect_cloud_exchange_balances(near_wall, graded_still_air(true), 0.001, 0.03);
 }
 
 // Particles rising (gravity reversed) in still air towards a 12 x 12 mm outlet in the ceiling

@@ -23,6 +23,7 @@
 
 #include "src/output/hdf5_output.hpp"
 #include "src/output/xdmf.hpp"
+#include "tests/io_test_support.hpp"
 
 namespace pollen::output {
 namespace {
@@ -30,15 +31,13 @@ namespace {
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
+using test::error_of;
 
 // ---------------------------------------------------------------------------------------------
 // Reading back with the HDF5 C API.
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "pollen_output_test" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return test::fresh_dir("pollen_output_test", name);
 }
 
 struct H5File {
@@ -392,15 +391,6 @@ TEST(Hdf5Output, LongCaseTextRoundTrips) {
 
 // ---------------------------------------------------------------------------------------------
 // Errors name the file and what failed.
-
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "no exception";
-}
 
 TEST(Hdf5Output, UnwritableLocationThrowsNamingTheFile) {
   const fs::path dir = fresh_dir("unwritable");

@@ -26,6 +26,7 @@
 #include "src/output/hdf5_output.hpp"
 #include "src/output/planes.hpp"
 #include "src/output/xdmf.hpp"
+#include "tests/io_test_support.hpp"
 
 namespace pollen::output {
 namespace {
@@ -33,28 +34,11 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::Not;
 namespace fs = std::filesystem;
+using test::error_of;
+using test::read_text;
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "pollen_output_graded_test" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "no exception";
+  return test::fresh_dir("pollen_output_graded_test", name);
 }
 
 // A whole double dataset and its shape, or nothing if it does not exist.

@@ -19,6 +19,7 @@
 #include "src/output/hdf5_output.hpp"
 #include "src/output/run_output.hpp"
 #include "src/util/output_error.hpp"
+#include "tests/io_test_support.hpp"
 
 namespace pollen::output {
 namespace {
@@ -26,19 +27,11 @@ namespace {
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
+using test::error_of;
+using test::read_text;
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "pollen_output_resume_test" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return test::fresh_dir("pollen_output_resume_test", name);
 }
 
 // The links (names) under `group` of the file and /series/t, read with the HDF5 C API.
@@ -103,15 +96,6 @@ void write_step(Hdf5Output& out, int i, const Gas& gas) {
                   "1", t);
   out.append_series({.t = t, .n_out = {std::uint64_t(i)}});
   out.flush();
-}
-
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "no exception";
 }
 
 TEST(Hdf5Output, UnpublishedSnapshotIsDiscarded) {
