@@ -1,0 +1,166 @@
+#!/usr/bin/python3
+"""The R_out sensitivity study's table (cases/studies/rout_sensitivity.toml, docs/fidelity.md).
+
+    scripts/rout_sensitivity_report.py SWEEP_DIR [--out DIR]
+
+reads SWEEP_DIR/results.csv and each finished variant's folder (runout.csv, summary.json,
+log.txt, the particle snapshots of run.h5) and writes into DIR (default docs/fidelity):
+results.csv (the sweep's table as it is), stage1.csv (one row per variant: its reading, R_out
+at 0.1, 0.2 and 0.3 s, the fraction of the layer's parcels above z = 4 mm and 20 mm and the
+highest parcel centre at 0.037 s and 0.1 s, each outlet's share of the established jet's
+outflow, the wall time) and table.md (the same as a table, and Case 1 minus Case 2 of R_out at
+0.3 s per reading). Works on a partial sweep: variants not finished are listed with their
+status only.
+
+Every parcel stands for the same mass (one diameter, one density), so a fraction of parcels is
+a fraction of the layer's mass; parcels that left through an outlet are not above any height.
+Needs Debian's Python (/usr/bin/python3) with h5py for the snapshot fractions (without it those
+cells stay empty).
+"""
+import argparse
+import csv
+import json
+import os
+import re
+import shutil
+
+try:
+    import h5py
+except ImportError:  # the fractions are left empty
+    h5py = None
+
+HEIGHTS = (0.004, 0.02)  # [m]
+SNAPSHOT_TIMES = (0.037, 0.1)  # [s]
+RUNOUT_TIMES = (0.1, 0.2, 0.3)  # [s]
+
+
+def reading(row):
+    """The variant's reading of the case, from its axis values."""
+    case = "Case 1" if "-2" in row.get("case", "") else "Case 2"
+    outlets = "low on the end walls" if "x_min" in row.get("outlets", "") else "top face"
+    mode = row.get("mode", "").strip("'")
+    gas = row.get("initial_gas", "").strip("'")
+    return case, outlets, mode, gas
+
+
+def runout_at(folder, times):
+    """R_out [%] at each time, from the runout.csv row nearest to it (within 0.006 s; the file
+    holds percent)."""
+    path = os.path.join(folder, "runout.csv")
+    if not os.path.exists(path):
+        return [None] * len(times)
+    with open(path, newline="") as f:
+        rows = [(float(r["t"]), float(r["R_out"])) for r in csv.DictReader(f)]
+    out = []
+    for t in times:
+        near = min(rows, key=lambda r: abs(r[0] - t)) if rows else None
+        out.append(near[1] if near and abs(near[0] - t) < 0.006 else None)
+    return out
+
+
+def fractions_above(folder, parcels):
+    """{(t, h): fraction of the initial parcels above h at the snapshot nearest t; (t, "top"):
+    the highest parcel centre then [m]}."""
+    result = {}
+    path = os.path.join(folder, "run.h5")
+    if h5py is None or not os.path.exists(path) or not parcels:
+        return result
+    with h5py.File(path, "r") as f:
+        if "particles" not in f:
+            return result
+        snaps = [(float(g.attrs["time"]), g) for g in f["particles"].values()]
+        for t in SNAPSHOT_TIMES:
+            near = min(snaps, key=lambda s: abs(s[0] - t)) if snaps else None
+            if near is None or abs(near[0] - t) > 0.002:
+                continue
+            z = near[1]["position"][:, 2]
+            for h in HEIGHTS:
+                result[(t, h)] = float((z > h).sum()) / parcels
+            result[(t, "top")] = float(z.max()) if len(z) else None
+    return result
+
+
+def outlet_shares(folder):
+    """Each outlet's share of the established jet's outflow, from the log of the run that
+    solved it (the variant's own, or the shared gas folder it started from); {} for a gas
+    started at rest."""
+    path = os.path.join(folder, "log.txt")
+    if not os.path.exists(path):
+        return {}
+    text = open(path).read()
+    shared = re.search(r"established particle-free flow of (\S+)/gas_state\.bin", text)
+    if shared and os.path.exists(os.path.join(shared.group(1), "log.txt")):
+        text = open(os.path.join(shared.group(1), "log.txt")).read()
+    flows = {}
+    for m in re.finditer(r"^\s+(outlet_\w+): ([0-9.eE+-]+) m\^3/s out", text, re.M):
+        flows.setdefault(m.group(1), float(m.group(2)))
+    total = sum(flows.values())
+    return {k: v / total for k, v in flows.items()} if total > 0 else {}
+
+
+def fmt(x, digits=1):
+    return "" if x is None else f"{x:.{digits}f}"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("sweep_dir")
+    ap.add_argument("--out", default="docs/fidelity")
+    args = ap.parse_args()
+    source = os.path.join(args.sweep_dir, "results.csv")
+    os.makedirs(args.out, exist_ok=True)
+    shutil.copyfile(source, os.path.join(args.out, "results.csv"))
+    with open(source, newline="") as f:
+        rows = list(csv.DictReader(f))
+
+    header = ["index", "case", "outlets", "mode", "initial_gas", "status"]
+    header += [f"R_out@{t}" for t in RUNOUT_TIMES]
+    header += [f"above_{h}@{t}" for t in SNAPSHOT_TIMES for h in HEIGHTS]
+    header += [f"top_mm@{t}" for t in SNAPSHOT_TIMES]
+    header += ["share_outlet_left", "share_outlet_right", "wall_seconds"]
+    table, final = [], {}
+    for r in rows:
+        case, outlets, mode, gas = reading(r)
+        out = {"index": r["index"], "case": case, "outlets": outlets, "mode": mode,
+               "initial_gas": gas, "status": r["status"]}
+        if r["status"] == "finished":
+            folder = os.path.join(args.sweep_dir, "variants", r["variant"])
+            summary = json.load(open(os.path.join(folder, "summary.json")))
+            parcels = summary["results"]["parcels_initial"]
+            for t, v in zip(RUNOUT_TIMES, runout_at(folder, RUNOUT_TIMES)):
+                out[f"R_out@{t}"] = fmt(v, 2)
+            fr = fractions_above(folder, parcels)
+            for t in SNAPSHOT_TIMES:
+                for h in HEIGHTS:
+                    v = fr.get((t, h))
+                    out[f"above_{h}@{t}"] = "" if v is None else f"{v:.4f}"
+                top = fr.get((t, "top"))
+                out[f"top_mm@{t}"] = "" if top is None else f"{1e3 * top:.2f}"
+            shares = outlet_shares(folder)
+            out["share_outlet_left"] = fmt(shares.get("outlet_left"), 3)
+            out["share_outlet_right"] = fmt(shares.get("outlet_right"), 3)
+            out["wall_seconds"] = fmt(summary["timings"]["wall_seconds"], 0)
+            final[(case, outlets, mode, gas)] = out["R_out@0.3"]
+        table.append(out)
+
+    with open(os.path.join(args.out, "stage1.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=header)
+        w.writeheader()
+        for out in table:
+            w.writerow({k: out.get(k, "") for k in header})
+
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    for out in table:
+        lines.append("| " + " | ".join(str(out.get(k, "")) for k in header) + " |")
+    lines += ["", "Case 1 minus Case 2, R_out at 0.3 s [percentage points]:", "",
+              "| outlets | mode | initial gas | difference |", "|---|---|---|---|"]
+    for (case, outlets, mode, gas), v in sorted(final.items()):
+        other = final.get(("Case 2", outlets, mode, gas))
+        if case == "Case 1" and v and other:
+            lines.append(f"| {outlets} | {mode} | {gas} | {float(v) - float(other):.2f} |")
+    with open(os.path.join(args.out, "table.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+if __name__ == "__main__":
+    main()
