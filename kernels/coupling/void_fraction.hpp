@@ -13,20 +13,14 @@
 //   cloud-in-cell:  trilinear weights to the 8 cell centres around the centre (Hockney &
 //                   Eastwood 1988, Ch. 5; kernels/grid/trilinear.hpp), a weight that would
 //                   fall in a ghost cell kept by the wall cell beside it.
-// Cells are numbered 1..n along each axis (0 and n + 1 are the gas grid's ghost layers).
+// Cells are numbered 1..n along each axis (0 and n + 1 are the gas grid's ghost layers); the
+// cell holding a point is the grid's (gas::Grid::cell_index, uniform or graded).
 #include <algorithm>
 #include <cmath>
 
 #include "kernels/grid/trilinear.hpp"
 
 namespace pollen::coupling {
-
-/// The cell of width h holding coordinate x along one axis: floor(x / h) + 1, clamped into
-/// the interior cells [1, n] (a centre on or beyond a wall counts in the wall cell).
-// in: x [m], h cell size [m], n cells along the axis
-inline int cell_of(double x, double h, int n) {
-  return std::clamp(static_cast<int>(std::floor(x / h)) + 1, 1, n);
-}
 
 /// Cloud-in-cell along one axis: the lower of the two cell centres around x and the weight
 /// of the upper one. The lattice coordinate s = x / h - 1/2 puts cell 1's centre at s = 0.

@@ -60,6 +60,11 @@ void resolve(const SweepFile& s, const CaseFile& base, Variant& v) {
   std::string name;
   for (std::size_t a = 0; a < s.axes.size(); ++a)
     name += fmt::format("{}{}={}", a ? "_" : "", s.axes[a].name, name_piece(v.values[a]));
+  // A folder name is at most 255 bytes (NAME_MAX on Linux and the usual file systems): a
+  // long list of axes is cut there, the hash keeps the names distinct, and results.csv and
+  // variant.json hold every value.
+  const std::size_t room = 255 - 1 - v.hash.size();
+  if (name.size() > room) name.resize(room);
   v.name = name + "-" + v.hash;
   v.steps = 1;
   if (v.kind == run::CaseKind::gas) return;

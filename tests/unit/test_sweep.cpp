@@ -10,8 +10,10 @@
 // - variants that share their established gas have one gas hash, another gas set-up another;
 // - CSV fields quoted as RFC 4180 says; runout rows named by their nominal times.
 // Expectation: exact, except the logarithmic ratios.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -125,6 +127,33 @@ TEST_F(SweepFiles, ProductWithZippedAxesAsOneFactor) {
   EXPECT_EQ(v[5].name, "k=16.0_e=0.9_dt=1e-06_mu=0.3-" + v[5].hash);
   for (std::size_t i = 0; i < v.size(); ++i)
     for (std::size_t j = 0; j < i; ++j) EXPECT_NE(v[i].hash, v[j].hash);
+}
+
+// Many axes with long names: each folder name is cut to the 255 bytes a file system takes
+// (NAME_MAX), keeps its hash at the end, and the names stay distinct.
+TEST_F(SweepFiles, LongFolderNamesAreCutToNameMaxKeepingTheHash) {
+  const std::pair<const char*, const char*> keys[] = {{"contact.k_n", "[4.0, 5.0]"},
+                                                      {"contact.k_t", "[4.0, 5.0]"},
+                                                      {"contact.restitution", "[0.8, 0.9]"},
+                                                      {"contact.friction", "[0.2, 0.3]"},
+                                                      {"time.dt", "[3.7e-06, 3.0e-06]"},
+                                                      {"contact.rolling_friction", "[0.01, 0.02]"},
+                                                      {"contact.surface_energy", "[0.0, 0.01]"}};
+  std::string axes;
+  for (const auto& [key, values] : keys) {
+    std::string name = std::string("a_long_axis_name_for_") + key;
+    std::replace(name.begin(), name.end(), '.', '_');
+    axes += fmt::format("[axes.{}]\nkey = \"{}\"\nvalues = {}\n", name, key, values);
+    if (std::string(key) != "contact.k_n")
+      axes += "zip_with = \"a_long_axis_name_for_contact_k_n\"\n";
+  }
+  const auto v = make_variants(read_sweep_file(sweep(axes)));
+  ASSERT_EQ(v.size(), 2u);
+  for (const auto& variant : v) {
+    EXPECT_EQ(variant.name.size(), 255u) << variant.name;
+    EXPECT_TRUE(variant.name.ends_with("-" + variant.hash)) << variant.name;
+  }
+  EXPECT_NE(v[0].name, v[1].name);
 }
 
 TEST_F(SweepFiles, HashLeavesResultsOutAndGasIsSharedWhereItCanBe) {
