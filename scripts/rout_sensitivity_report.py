@@ -102,64 +102,80 @@ def fmt(x, digits=1):
     return "" if x is None else f"{x:.{digits}f}"
 
 
+def metrics(folder):
+    """The metric columns of one finished variant's folder."""
+    out = {}
+    summary = json.load(open(os.path.join(folder, "summary.json")))
+    parcels = summary["results"]["parcels_initial"]
+    for t, v in zip(RUNOUT_TIMES, runout_at(folder, RUNOUT_TIMES)):
+        out[f"R_out@{t}"] = fmt(v, 2)
+    fr = fractions_above(folder, parcels)
+    for t in SNAPSHOT_TIMES:
+        for h in HEIGHTS:
+            v = fr.get((t, h))
+            out[f"above_{h}@{t}"] = "" if v is None else f"{v:.4f}"
+        top = fr.get((t, "top"))
+        out[f"top_mm@{t}"] = "" if top is None else f"{1e3 * top:.2f}"
+    shares = outlet_shares(folder)
+    out["share_outlet_left"] = fmt(shares.get("outlet_left"), 3)
+    out["share_outlet_right"] = fmt(shares.get("outlet_right"), 3)
+    out["wall_seconds"] = fmt(summary["timings"]["wall_seconds"], 0)
+    return out
+
+
+METRIC_COLUMNS = ([f"R_out@{t}" for t in RUNOUT_TIMES] +
+                  [f"above_{h}@{t}" for t in SNAPSHOT_TIMES for h in HEIGHTS] +
+                  [f"top_mm@{t}" for t in SNAPSHOT_TIMES] +
+                  ["share_outlet_left", "share_outlet_right", "wall_seconds"])
+
+
+def write_tables(out_dir, name, header, table, extra_lines=()):
+    """out_dir/name.csv and out_dir/table.md of the rows `table` (dicts) under `header`."""
+    with open(os.path.join(out_dir, name + ".csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=header)
+        w.writeheader()
+        for out in table:
+            w.writerow({k: out.get(k, "") for k in header})
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    for out in table:
+        lines.append("| " + " | ".join(str(out.get(k, "")) for k in header) + " |")
+    lines += list(extra_lines)
+    with open(os.path.join(out_dir, "table.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+def read_sweep(sweep_dir, out_dir):
+    """The sweep's rows, its results.csv copied into out_dir."""
+    source = os.path.join(sweep_dir, "results.csv")
+    os.makedirs(out_dir, exist_ok=True)
+    shutil.copyfile(source, os.path.join(out_dir, "results.csv"))
+    with open(source, newline="") as f:
+        return list(csv.DictReader(f))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("sweep_dir")
     ap.add_argument("--out", default="docs/fidelity")
     args = ap.parse_args()
-    source = os.path.join(args.sweep_dir, "results.csv")
-    os.makedirs(args.out, exist_ok=True)
-    shutil.copyfile(source, os.path.join(args.out, "results.csv"))
-    with open(source, newline="") as f:
-        rows = list(csv.DictReader(f))
-
-    header = ["index", "case", "outlets", "mode", "initial_gas", "status"]
-    header += [f"R_out@{t}" for t in RUNOUT_TIMES]
-    header += [f"above_{h}@{t}" for t in SNAPSHOT_TIMES for h in HEIGHTS]
-    header += [f"top_mm@{t}" for t in SNAPSHOT_TIMES]
-    header += ["share_outlet_left", "share_outlet_right", "wall_seconds"]
+    rows = read_sweep(args.sweep_dir, args.out)
+    header = ["index", "case", "outlets", "mode", "initial_gas", "status"] + METRIC_COLUMNS
     table, final = [], {}
     for r in rows:
         case, outlets, mode, gas = reading(r)
         out = {"index": r["index"], "case": case, "outlets": outlets, "mode": mode,
                "initial_gas": gas, "status": r["status"]}
         if r["status"] == "finished":
-            folder = os.path.join(args.sweep_dir, "variants", r["variant"])
-            summary = json.load(open(os.path.join(folder, "summary.json")))
-            parcels = summary["results"]["parcels_initial"]
-            for t, v in zip(RUNOUT_TIMES, runout_at(folder, RUNOUT_TIMES)):
-                out[f"R_out@{t}"] = fmt(v, 2)
-            fr = fractions_above(folder, parcels)
-            for t in SNAPSHOT_TIMES:
-                for h in HEIGHTS:
-                    v = fr.get((t, h))
-                    out[f"above_{h}@{t}"] = "" if v is None else f"{v:.4f}"
-                top = fr.get((t, "top"))
-                out[f"top_mm@{t}"] = "" if top is None else f"{1e3 * top:.2f}"
-            shares = outlet_shares(folder)
-            out["share_outlet_left"] = fmt(shares.get("outlet_left"), 3)
-            out["share_outlet_right"] = fmt(shares.get("outlet_right"), 3)
-            out["wall_seconds"] = fmt(summary["timings"]["wall_seconds"], 0)
+            out.update(metrics(os.path.join(args.sweep_dir, "variants", r["variant"])))
             final[(case, outlets, mode, gas)] = out["R_out@0.3"]
         table.append(out)
-
-    with open(os.path.join(args.out, "stage1.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=header)
-        w.writeheader()
-        for out in table:
-            w.writerow({k: out.get(k, "") for k in header})
-
-    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    for out in table:
-        lines.append("| " + " | ".join(str(out.get(k, "")) for k in header) + " |")
-    lines += ["", "Case 1 minus Case 2, R_out at 0.3 s [percentage points]:", "",
-              "| outlets | mode | initial gas | difference |", "|---|---|---|---|"]
+    extra = ["", "Case 1 minus Case 2, R_out at 0.3 s [percentage points]:", "",
+             "| outlets | mode | initial gas | difference |", "|---|---|---|---|"]
     for (case, outlets, mode, gas), v in sorted(final.items()):
         other = final.get(("Case 2", outlets, mode, gas))
         if case == "Case 1" and v and other:
-            lines.append(f"| {outlets} | {mode} | {gas} | {float(v) - float(other):.2f} |")
-    with open(os.path.join(args.out, "table.md"), "w") as f:
-        f.write("\n".join(lines) + "\n")
+            extra.append(f"| {outlets} | {mode} | {gas} | {float(v) - float(other):.2f} |")
+    write_tables(args.out, "stage1", header, table, extra)
 
 
 if __name__ == "__main__":
