@@ -12,15 +12,10 @@ namespace pollen::output {
 
 namespace {
 
-// The 0-based cell of `axis` holding coordinate x, clamped into [0, n - 1]: a point on a
-// face counts in the cell above it, one on or beyond a wall in the wall cell. A uniform axis
-// divides by its spacing; a graded one searches its face coordinates.
+// The 0-based cell of `axis` holding coordinate x (Grid::cell_index: a point on a face counts
+// in the cell above it, one on or beyond a wall in the wall cell).
 int cell_of(const gas::Grid& g, int axis, double x) {
-  const int n = g.cells[axis];
-  if (!g.graded(axis)) return std::clamp(int(std::floor(x / g.spacing(axis))), 0, n - 1);
-  const auto& f = g.faces[axis];
-  const auto above = std::upper_bound(f.begin(), f.end(), x) - f.begin();
-  return std::clamp(int(above) - 1, 0, n - 1);
+  return g.cell_index(axis, x) - 1;
 }
 
 // The slab of one gas cell's thickness centred on the plane: the width of the cell that holds
