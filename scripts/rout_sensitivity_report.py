@@ -144,6 +144,21 @@ def write_tables(out_dir, name, header, table, extra_lines=()):
         f.write("\n".join(lines) + "\n")
 
 
+def write_series(out_dir, folders):
+    """out_dir/rout_t.csv: R_out(t) [%] of every variant, one row per runout.csv row (columns
+    variant, t, R_out); `folders` maps a variant's label to its folder."""
+    with open(os.path.join(out_dir, "rout_t.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["variant", "t", "R_out"])
+        for label, folder in folders.items():
+            path = os.path.join(folder, "runout.csv")
+            if not os.path.exists(path):
+                continue
+            with open(path, newline="") as r:
+                for row in csv.DictReader(r):
+                    w.writerow([label, row["t"], row["R_out"]])
+
+
 def read_sweep(sweep_dir, out_dir):
     """The sweep's rows, its results.csv copied into out_dir."""
     source = os.path.join(sweep_dir, "results.csv")
@@ -160,14 +175,16 @@ def main():
     args = ap.parse_args()
     rows = read_sweep(args.sweep_dir, args.out)
     header = ["index", "case", "outlets", "mode", "initial_gas", "status"] + METRIC_COLUMNS
-    table, final = [], {}
+    table, final, series = [], {}, {}
     for r in rows:
         case, outlets, mode, gas = reading(r)
         out = {"index": r["index"], "case": case, "outlets": outlets, "mode": mode,
                "initial_gas": gas, "status": r["status"]}
         if r["status"] == "finished":
-            out.update(metrics(os.path.join(args.sweep_dir, "variants", r["variant"])))
+            folder = os.path.join(args.sweep_dir, "variants", r["variant"])
+            out.update(metrics(folder))
             final[(case, outlets, mode, gas)] = out["R_out@0.3"]
+            series[f"{case}, {outlets}, {mode}, {gas}"] = folder
         table.append(out)
     extra = ["", "Case 1 minus Case 2, R_out at 0.3 s [percentage points]:", "",
              "| outlets | mode | initial gas | difference |", "|---|---|---|---|"]
@@ -176,6 +193,7 @@ def main():
         if case == "Case 1" and v and other:
             extra.append(f"| {outlets} | {mode} | {gas} | {float(v) - float(other):.2f} |")
     write_tables(args.out, "stage1", header, table, extra)
+    write_series(args.out, series)
 
 
 if __name__ == "__main__":

@@ -15,21 +15,29 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import rout_sensitivity_report as stage1  # noqa: E402
 
 
-def main():
+def report(default_out, stage, label):
+    """Writes the table of a one-axis study (the axis `label` names each variant)."""
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("sweep_dir")
-    ap.add_argument("--out", default="docs/fidelity/switches")
+    ap.add_argument("--out", default=default_out)
     args = ap.parse_args()
     rows = stage1.read_sweep(args.sweep_dir, args.out)
-    header = ["index", "switch", "status"] + stage1.METRIC_COLUMNS
-    table = []
+    header = ["index", label, "status"] + stage1.METRIC_COLUMNS
+    table, series = [], {}
     for r in rows:
-        out = {"index": r["index"], "switch": r.get("switch", "").strip("'\""),
-               "status": r["status"]}
+        name = r.get(label, "").strip("'\"")
+        out = {"index": r["index"], label: name, "status": r["status"]}
         if r["status"] == "finished":
-            out.update(stage1.metrics(os.path.join(args.sweep_dir, "variants", r["variant"])))
+            folder = os.path.join(args.sweep_dir, "variants", r["variant"])
+            out.update(stage1.metrics(folder))
+            series[name] = folder
         table.append(out)
-    stage1.write_tables(args.out, "stage2", header, table)
+    stage1.write_tables(args.out, stage, header, table)
+    stage1.write_series(args.out, series)
+
+
+def main():
+    report("docs/fidelity/switches", "stage2", "switch")
 
 
 if __name__ == "__main__":

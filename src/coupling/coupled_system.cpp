@@ -7,6 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "kernels/coupling/drag_reading.hpp"
 #include "kernels/geometry/sphere.hpp"
 #include "src/dem/blow_up.hpp"
 #include "src/gas/cell_loops.hpp"
@@ -144,6 +145,17 @@ double CoupledSystem::void_fraction_at(std::size_t i) const {
   return m_void_fraction[g.index(c[0], c[1], c[2])];
 }
 
+// n of Eq. 5 as printed for particle i: the real particles of its cell, from the void
+// fraction its drag law took (drag_reading.hpp).
+double CoupledSystem::whole_cell_drag_factor(std::size_t i) const {
+  const ParticleStore& p = m_dem->particles();
+  const gas::Grid& g = m_gas->grid();
+  const auto c = cell_of(g, p.x[i], p.y[i], p.z[i]);
+  const double d = m_settings.coarse_grain.real_diameter(2.0 * static_cast<double>(p.radius[i]));
+  return particles_in_cell(void_fraction_at(i), g.cell_volume(c[0], c[1], c[2]),
+                           sphere_volume_from_diameter(d));
+}
+
 // c_i of F_i = c_i (u_g - v_i): beta V_p / (1 - eps) of Eq. 5 (drag.hpp), at the slip of the
 // start of the interval (Re in beta), stored as float in the drag-coefficient scratch column
 // for the deposit and compute_fluid_forces() of this coupling (particle_store.hpp).
@@ -193,6 +205,8 @@ void CoupledSystem::compute_fluid_forces() {
   if (m_smoothing && !m_seen_velocity_current) smooth_seen_velocity();
   const auto seen = stencil();
   const bool lift = m_settings.lift.any();
+  const bool whole_cell = m_settings.drag_reading == DragReading::eq5_as_printed;
+  const double interval = m_settings.dem_steps_per_gas_step * m_dem->config().dt;
   // grad p_m on the faces, for the pressure-gradient force: on the interior faces from the
   // pressures either side; on a boundary face from the balance of the half control volume
   // between it and the cell centre, -eps_c grad p + 2 S_f = 0 with S_f = E_f - K_f u_f the
@@ -231,12 +245,17 @@ void CoupledSystem::compute_fluid_forces() {
       tbb::blocked_range<std::size_t>(0, p.size(), 4096),
       [&](const tbb::blocked_range<std::size_t>& r) {
         for (std::size_t i = r.begin(); i != r.end(); ++i) {
-          const double c = static_cast<double>(p.drag_coefficient[i]);
+          const double c = static_cast<double>(p.drag_coefficient[i]) *
+                           (whole_cell ? whole_cell_drag_factor(i) : 1.0);
           const double v[3] = {p.vx[i], p.vy[i], p.vz[i]};
           double force[3], slip[3];
           for (int a = 0; a < 3; ++a) {
             slip[a] = gas_velocity(seen(i, a), seen_velocity(a)) + offset(a, i) - v[a];
-            force[a] = c * drag_factor(a, i) * slip[a];
+            const double c_a = c * drag_factor(a, i);
+            force[a] = (whole_cell ? relaxed_drag_coefficient(
+                                         c_a, 1.0 / static_cast<double>(p.inv_mass[i]), interval)
+                                   : c_a) *
+                       slip[a];
           }
           if (lift) add_lift_and_torque(i, slip, force);
           if (m_settings.pressure_gradient_force) {  // the parcel's volume: alpha^3 real ones

@@ -13,9 +13,11 @@
 //      implicit in u: stable even where the gas's response time rho eps / K (12 us in a
 //      fluidised bed of the paper's particles) is far below dt_gas;
 //   4. the force F_i = c_i (u_g - v_i), with u_g after the gas step, plus optionally
-//      -V_p grad p, is held constant over the next n DEM steps.
+//      -V_p grad p, is held constant over the next n DEM steps (with
+//      DragReading::eq5_as_printed, c_i n relaxed over the interval instead of c_i).
 // The drag the particles get and the source the gas got are the same linear map and its
-// transpose: their totals are equal and opposite (to the float rounding of the stored F_i).
+// transpose: their totals are equal and opposite (to the float rounding of the stored F_i;
+// not with DragReading::eq5_as_printed, whose particles get n times the gas's share).
 // Both phases feel the same uniform body force of the accelerated frame. One-way coupling
 // (CouplingMode::one_way) leaves the gas without the particles: step 1 and the deposit of 2
 // are skipped.
@@ -55,8 +57,17 @@ enum class CouplingMode {
             // as it is (a prescribed or converged steady field)
 };
 
+/// Which reading of paper Eq. 5 gives the particles their drag (coupling.drag_reading,
+/// kernels/coupling/drag_reading.hpp). The gas's source is the same in both.
+enum class DragReading {
+  cell_share,      // the cell's drag shared among its particles: c_i = beta V_p / (1 - eps)
+  eq5_as_printed,  // each particle the whole cell's: beta dV = n c_i, held over the interval
+                   // by relaxed_drag_coefficient (a reading of the paper, not physics)
+};
+
 struct CouplingSettings {
   CouplingMode mode = CouplingMode::two_way;
+  DragReading drag_reading = DragReading::cell_share;
   VoidFractionMethod void_fraction = VoidFractionMethod::cell_counting;
   DiffusionSettings diffusion;  // bandwidth and pseudo-time steps of VoidFractionMethod::diffusion
   DispersionSettings dispersion;      // stochastic turbulent dispersion (turbulent_dispersion.hpp)
@@ -167,6 +178,8 @@ class CoupledSystem {
   /// The faces and weights through which particle i sees gas velocity component `axis`.
   ParticleVelocityStencil stencil() const;
   double void_fraction_at(std::size_t i) const;
+  /// DragReading::eq5_as_printed: n of particle i's cell (drag_reading.hpp).
+  double whole_cell_drag_factor(std::size_t i) const;
   void count_outflow();
 
   std::unique_ptr<DemSystem> m_dem;

@@ -131,6 +131,17 @@ CoupledCase read_coupled_case(CaseFile& f) {
                                   {{"two_way", CouplingMode::two_way},
                                    {"one_way", CouplingMode::one_way},
                                    {"frozen", CouplingMode::frozen}});
+  // Paper Eq. 5 shared among the cell's particles (the default) or as printed, the whole
+  // cell's drag on each (kernels/coupling/drag_reading.hpp): a reading for the study of
+  // docs/fidelity.md. As printed it needs the cell's particle count, which only two-way
+  // coupling counts (one-way keeps eps = 1, n = 0).
+  s.drag_reading = f.choice<DragReading>(
+      "coupling.drag_reading", "cell_share",
+      {{"cell_share", DragReading::cell_share}, {"eq5_as_printed", DragReading::eq5_as_printed}});
+  if (s.drag_reading == DragReading::eq5_as_printed && s.mode != CouplingMode::two_way)
+    f.fail("coupling.drag_reading",
+           "\"eq5_as_printed\" takes n, the particles of each cell, from the void fraction, "
+           "which only coupling.mode = \"two_way\" counts");
   s.void_fraction =
       f.choice<VoidFractionMethod>("coupling.void_fraction", "cell_counting",
                                    {{"cell_counting", VoidFractionMethod::cell_counting},

@@ -169,6 +169,11 @@ void CoupledRun::describe() {
       "(dt_gas = {:.4g} s); t_end = {} s",
       m_dt, c.dem.dt_tsuji, c.coupling.dem_steps_per_gas_step,
       c.coupling.dem_steps_per_gas_step * m_dt, c.dem.t_end);
+  if (c.coupling.drag_reading == coupling::DragReading::eq5_as_printed)
+    m_log->line(
+        "  drag: paper Eq. 5 as printed, each particle the whole cell's beta dV (u - v); the "
+        "gas keeps the cell's share, so the particles get n times the momentum it gives up "
+        "(a reading, not physics: docs/coupling.md)");
   m_rss_startup = peak_rss_bytes();
 }
 

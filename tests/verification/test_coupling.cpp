@@ -6,13 +6,16 @@
 //   methods keep the solid volume;
 // - particles leave only through the outlet, and N_inside + N_out = N_initial at every step;
 // - one-way coupling leaves the gas as without particles, bit for bit, and each particle
-//   feels the drag of an isolated one.
+//   feels the drag of an isolated one;
+// - paper Eq. 5 as printed (coupling.drag_reading): each particle settles under the whole
+//   cell's drag, and the relaxed drag takes it to the gas velocity without overshoot.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "kernels/integrate/time_step.hpp"
 #include "src/coupling/coupled_system.hpp"
+#include "src/coupling/gas_velocity_stencil.hpp"
 #include "src/util/random.hpp"
 #include "tests/gas_support.hpp"
 
@@ -353,6 +356,122 @@ TEST(CouplingMode, OneWayLeavesTheGasAsWithoutParticles) {
       v1, v2, moved);
   EXPECT_NEAR(v1, 0.121941, 0.01 * 0.121941);
   EXPECT_GT(v2, v1);
+}
+
+// A 3 x 3 x 3 cluster of paper particles, 4 mm apart, around the centre of gas cell
+// (2, 2, 4) of still_air() (20 mm cells), at velocity (vx, 0, 0); apart, so no contacts.
+struct Cluster {
+  static constexpr int kCount = 27;
+  static constexpr std::array<int, 3> kCell{2, 2, 4};
+  static ParticleStore make(double vx) {
+    ParticleStore p;
+    const double mass = kRhoP * 3.141592653589793 / 6.0 * kD * kD * kD;
+    std::uint32_t id = 0;
+    for (int k = -1; k <= 1; ++k)
+      for (int j = -1; j <= 1; ++j)
+        for (int i = -1; i <= 1; ++i) {
+          p.add(0.03 + 0.004 * i, 0.03 + 0.004 * j, 0.07 + 0.004 * k, 0.5 * kD, mass, id++);
+          p.vx.back() = vx;
+        }
+    return p;
+  }
+  // The cell's void fraction by cell counting, 1 elsewhere.
+  static gas::Field void_fraction(const gas::Grid& g) {
+    gas::Field eps = gas::make_field(g, 1.0);
+    const double vp = 3.141592653589793 / 6.0 * kD * kD * kD;
+    eps[g.index(kCell[0], kCell[1], kCell[2])] = 1.0 - kCount * vp / g.cell_volume(2, 2, 4);
+    return eps;
+  }
+};
+
+// The gas velocity component `axis` particle i sees (the cell method), eps as the run has it.
+double seen_gas(const coupling::CoupledSystem& sys, const gas::Field& eps, int axis,
+                std::size_t i) {
+  const ParticleStore& q = sys.dem().particles();
+  const auto st = coupling::gas_velocity_stencil(
+      sys.gas().grid(), coupling::GasVelocityAtParticle::cell, axis, {q.x[i], q.y[i], q.z[i]}, eps);
+  const gas::Field& u = sys.gas().fields().velocity(axis);
+  double v = 0.0;
+  for (int c = 0; c < st.points; ++c) v += st.weight[c] * u[st.index[c]];
+  return v;
+}
+
+// coupling.drag_reading = "eq5_as_printed" (kernels/coupling/drag_reading.hpp): each particle
+// gets the whole cell's drag, beta dV (u - v) = n c(eps, w) (u - v). Reference: the terminal
+// slip w of paper Eq. 5 as printed, n c(eps, w) w = m g with n = 27 the particles of the
+// cell and c the Ergun / Wen-Yu coefficient per particle (tests/data/drag_correlations.md;
+// its own test is test_drag.cpp), solved by bisection. The settled cluster's slip against
+// the gas velocity it sees: within 1 % (the scheme's bias is x / 2 = 0.4 % at x = c n dt / m
+// = 0.008, 1 DEM step of 4 us per gas step; the approach over 0.012 s = 24 response times
+// m / (c n) leaves e^-24). The control: in 0.004 s the default reading already has the
+// cluster falling more than five times faster (its terminal slip is n = 27 times larger).
+TEST(CouplingDragReading, Eq5AsPrintedSettlesUnderTheWholeCellsDrag) {
+  const double mass = kRhoP * 3.141592653589793 / 6.0 * kD * kD * kD;
+  auto settle = [&](coupling::DragReading reading, int steps, double& slip) {
+    coupling::CouplingSettings s;
+    s.drag_reading = reading;
+    s.dem_steps_per_gas_step = 1;
+    DemConfig c = dem_config({0.06, 0.06, 0.12}, -9.81);
+    c.dt = 4e-6;
+    coupling::CoupledSystem sys(std::make_unique<DemSystem>(c, Cluster::make(0.0)), still_air(), s);
+    for (int n = 0; n < steps; ++n) sys.step();
+    const gas::Field eps = Cluster::void_fraction(sys.gas().grid());
+    const ParticleStore& q = sys.dem().particles();
+    double sum = 0.0;
+    for (std::size_t i = 0; i < q.size(); ++i) sum += seen_gas(sys, eps, 2, i) - q.vz[i];
+    slip = sum / double(q.size());
+    return eps[sys.gas().grid().index(2, 2, 4)];
+  };
+  double w_printed = 0.0, w_share = 0.0;
+  const double eps = settle(coupling::DragReading::eq5_as_printed, 3000, w_printed);
+  settle(coupling::DragReading::cell_share, 1000, w_share);
+
+  const double rho = 1.205, mu = 2.0e-5;  // still_air()'s gas (tests/gas_support.hpp)
+  auto excess = [&](double w) {
+    return Cluster::kCount * coupling::drag_coefficient_per_particle(eps, w, kD, rho, mu) * w -
+           mass * 9.81;
+  };
+  double lo = 0.0, hi = 0.2;
+  for (int n = 0; n < 200; ++n) (excess(0.5 * (lo + hi)) > 0.0 ? hi : lo) = 0.5 * (lo + hi);
+  const double w_ref = 0.5 * (lo + hi);
+  std::printf("as printed: slip %.6g m/s (reference %.6g, n = 27, eps = %.6f); cell share %.6g\n",
+              w_printed, w_ref, eps, w_share);
+  EXPECT_NEAR(w_printed, w_ref, 0.01 * w_ref);
+  EXPECT_GT(w_share, 5.0 * w_printed);
+}
+
+// The relaxed drag over a long interval (200 DEM steps of 10 us, x = c n dt / m of 4 to 5):
+// a cluster moving at 0.1 m/s through still air, without gravity, ends the first interval
+// with the slip of the exact solution of dv/dt = c n (u - v) / m, (v0 - u) e^-x, u the gas
+// velocity it saw (tolerance 1e-4 of v0 - u: the force is stored as float). Held constant,
+// F = c n (u - v) would have reversed the slip x - 1 times over (the control: x > 2).
+TEST(CouplingDragReading, Eq5AsPrintedRelaxesToTheGasWithoutOvershoot) {
+  coupling::CouplingSettings s;
+  s.drag_reading = coupling::DragReading::eq5_as_printed;
+  s.dem_steps_per_gas_step = 200;
+  coupling::CoupledSystem sys(
+      std::make_unique<DemSystem>(dem_config({0.06, 0.06, 0.12}, 0.0), Cluster::make(0.1)),
+      still_air(), s);
+  sys.step();  // couples: the gas step, then the force held over the interval
+  const gas::Field eps = Cluster::void_fraction(sys.gas().grid());
+  const ParticleStore& q = sys.dem().particles();
+  const double dt = 200 * 1e-5;
+  std::vector<double> u(q.size()), x(q.size()), v0(q.size(), 0.1);
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    u[i] = seen_gas(sys, eps, 0, i);
+    const double n = 1.0 - eps[sys.gas().grid().index(2, 2, 4)];
+    const double cells =
+        n * sys.gas().grid().cell_volume(2, 2, 4) / (3.141592653589793 / 6.0 * kD * kD * kD);
+    x[i] = double(q.drag_coefficient[i]) * cells * dt * double(q.inv_mass[i]);
+  }
+  for (int n = 1; n < 200; ++n) sys.step();
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const double expected = (v0[i] - u[i]) * std::exp(-x[i]);
+    EXPECT_GT(x[i], 2.0);
+    EXPECT_NEAR(q.vx[i] - u[i], expected, 1e-4 * (v0[i] - u[i])) << "particle " << i;
+  }
+  std::printf("x = %.4g: slip %.6g m/s after the interval, exact %.6g\n", x[0], q.vx[0] - u[0],
+              (v0[0] - u[0]) * std::exp(-x[0]));
 }
 
 }  // namespace

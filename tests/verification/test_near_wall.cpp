@@ -834,6 +834,11 @@ TEST(NearWallKeys, SwitchesReadAndBadCombinationsAreRefused) {
   d.set("coupling.void_fraction=\"diffusion\"");
   d.set("coupling.diffusion_bandwidth=0.004");
   EXPECT_EQ(coupling::read_coupled_case(d).coupling.diffusion.steps, 2);
+  // Paper Eq. 5 as printed (kernels/coupling/drag_reading.hpp), a reading for the study.
+  CaseFile e = test::shipped_case("cases/demo.toml");
+  e.set("coupling.drag_reading=\"eq5_as_printed\"");
+  EXPECT_EQ(coupling::read_coupled_case(e).coupling.drag_reading,
+            coupling::DragReading::eq5_as_printed);
   const std::pair<std::vector<std::string>, const char*> bad[] = {
       {{"coupling.void_fraction=\"diffusion\""}, "coupling.diffusion_bandwidth"},
       {{"coupling.void_fraction=\"diffusion\"", "coupling.diffusion_bandwidth=1e-6"},
@@ -849,6 +854,9 @@ TEST(NearWallKeys, SwitchesReadAndBadCombinationsAreRefused) {
       {{"coupling.dispersion=\"random_walk\""}, "coupling.dispersion"},
       {{"coupling.saffman_lift=1"}, "coupling.saffman_lift"},
       {{"coupling.mode=\"frozn\""}, "coupling.mode"},
+      {{"coupling.drag_reading=\"as_printed\""}, "coupling.drag_reading"},
+      {{"coupling.mode=\"one_way\"", "coupling.drag_reading=\"eq5_as_printed\""},
+       "coupling.drag_reading"},
       // Graded cells (docs/gas.md): no parcel (560 um here) wider than the smallest cell.
       {{"grid.grading.z.first_cell=0.0005"}, "coupling.void_fraction"},
   };
