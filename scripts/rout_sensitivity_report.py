@@ -21,8 +21,10 @@ import argparse
 import csv
 import json
 import os
+import math
 import re
 import shutil
+import tomllib
 
 try:
     import h5py
@@ -98,6 +100,102 @@ def outlet_shares(folder):
     return {k: v / total for k, v in flows.items()} if total > 0 else {}
 
 
+AXIS = {"x": 0, "y": 1, "z": 2}
+
+
+def cell_faces(grid):
+    """Face coordinates per axis of the run's gas grid (/gas/grid: graded x, y, z, or uniform
+    cells, origin, spacing)."""
+    if "x" in grid:
+        return [grid[a][:] for a in "xyz"]
+    n, o, h = grid["cells"][:], grid["origin"][:], grid["spacing"][:]
+    return [[o[a] + h[a] * i for i in range(int(n[a]) + 1)] for a in range(3)]
+
+
+def patch_pressure(pm, faces, patch):
+    """Mean modified pressure of the cells next to a patch (their centres in its rectangle)."""
+    face = patch["face"]
+    normal = AXIS[face[0]]
+    tang = [a for a in range(3) if a != normal]
+    centres = [[0.5 * (f[i] + f[i + 1]) for i in range(len(f) - 1)] for f in faces]
+    layer = len(centres[normal]) - 1 if face.endswith("max") else 0
+    lo = [patch["centre"][t] - 0.5 * patch["size"][k] for k, t in enumerate(tang)]
+    hi = [patch["centre"][t] + 0.5 * patch["size"][k] for k, t in enumerate(tang)]
+    values = []
+    for i, a in enumerate(centres[tang[0]]):
+        for j, b in enumerate(centres[tang[1]]):
+            if lo[0] <= a <= hi[0] and lo[1] <= b <= hi[1]:
+                idx = [0, 0, 0]
+                idx[normal], idx[tang[0]], idx[tang[1]] = layer, i, j
+                values.append(pm(idx))
+    return sum(values) / len(values) if values else None
+
+
+def budgets(folder, shares):
+    """The budget figures of one run (docs/fidelity.md, stage 3): the inlet's pressure work
+    Q (p_m,in - sum_k share_k p_m,out_k) at 0.1 s [mW], with p_m = p - rho_g (g - a_frame).x
+    the modified pressure (docs/gas.md) of the cells next to each patch; the horizontal
+    momentum of the particles, sum m |v_x|, and of the gas, rho_g sum eps |u_x| V over the
+    cells, at 0.037 s [uN s]; the potential energy of what rose above
+    the initial layer's top (2 mm), sum m g (z - 2 mm)+, at 0.1 s [uJ]."""
+    out = {}
+    h5 = os.path.join(folder, "run.h5")
+    if h5py is None or not os.path.exists(h5):
+        return out
+    case = tomllib.load(open(os.path.join(folder, "case_resolved.toml"), "rb"))
+    rho_g, rho_p = case["gas"]["density"], case["particles"]["density"]
+    g = case["body"]["gravity"]
+    b = [g[a] - case["body"]["frame_acceleration"][a] for a in range(3)]
+    top = case["particles"].get("layer", {}).get("hi", [0, 0, 0.002])[2]
+    patches = case.get("patches", {})
+    with h5py.File(h5, "r") as f:
+        faces = cell_faces(f["gas/grid"])
+        centres = [[0.5 * (c[i] + c[i + 1]) for i in range(len(c) - 1)] for c in faces]
+        gas = [(float(v.attrs["time"]), v) for k, v in f["gas"].items() if k != "grid"]
+        near = min(gas, key=lambda s: abs(s[0] - 0.1)) if gas else None
+        if near and abs(near[0] - 0.1) < 0.002:
+            p = near[1]["pressure"]
+
+            def pm(idx):
+                x = [centres[a][idx[a]] for a in range(3)]
+                return float(p[idx[2], idx[1], idx[0]]) - rho_g * sum(b[a] * x[a] for a in range(3))
+
+            inlet = next((v for v in patches.values() if v.get("type") == "inlet"), None)
+            outs = {k: v for k, v in patches.items() if v.get("type") == "outlet"}
+            if inlet and outs:
+                q = inlet["speed"] * inlet["size"][0] * inlet["size"][1]
+                p_in = patch_pressure(pm, faces, inlet)
+                p_out = sum(shares.get(k, 1.0 / len(outs)) * patch_pressure(pm, faces, v)
+                            for k, v in outs.items())
+                out["p_work_mW@0.1"] = f"{1e3 * q * (p_in - p_out):.3f}"
+        near = min(gas, key=lambda s: abs(s[0] - 0.037)) if gas else None
+        if near and abs(near[0] - 0.037) < 0.002:
+            u = near[1]["velocity"][:, :, :, 0]
+            eps = near[1]["void_fraction"][:]
+            widths = [[c[i + 1] - c[i] for i in range(len(c) - 1)] for c in faces]
+            total = 0.0
+            for k, dz in enumerate(widths[2]):
+                for j, dy in enumerate(widths[1]):
+                    for i, dx in enumerate(widths[0]):
+                        total += eps[k, j, i] * abs(float(u[k, j, i])) * dx * dy * dz
+            out["gas_px_uNs@0.037"] = f"{1e6 * rho_g * total:.3f}"
+        snaps = [(float(v.attrs["time"]), v) for v in f["particles"].values()]
+        for t, key in ((0.037, "px_uNs@0.037"), (0.1, "raised_uJ@0.1")):
+            near = min(snaps, key=lambda s: abs(s[0] - t)) if snaps else None
+            if near is None or abs(near[0] - t) > 0.002:
+                continue
+            d = near[1]["diameter"][:]
+            m = [rho_p * math.pi / 6.0 * x ** 3 for x in d]
+            if key.startswith("px"):
+                vx = near[1]["velocity"][:, 0]
+                out[key] = f"{1e6 * sum(mi * abs(v) for mi, v in zip(m, vx)):.3f}"
+            else:
+                z = near[1]["position"][:, 2]
+                gz = -g[2]
+                out[key] = f"{1e6 * sum(mi * gz * max(zi - top, 0.0) for mi, zi in zip(m, z)):.4f}"
+    return out
+
+
 def fmt(x, digits=1):
     return "" if x is None else f"{x:.{digits}f}"
 
@@ -119,6 +217,7 @@ def metrics(folder):
     shares = outlet_shares(folder)
     out["share_outlet_left"] = fmt(shares.get("outlet_left"), 3)
     out["share_outlet_right"] = fmt(shares.get("outlet_right"), 3)
+    out.update(budgets(folder, shares))
     out["wall_seconds"] = fmt(summary["timings"]["wall_seconds"], 0)
     return out
 
@@ -126,7 +225,9 @@ def metrics(folder):
 METRIC_COLUMNS = ([f"R_out@{t}" for t in RUNOUT_TIMES] +
                   [f"above_{h}@{t}" for t in SNAPSHOT_TIMES for h in HEIGHTS] +
                   [f"top_mm@{t}" for t in SNAPSHOT_TIMES] +
-                  ["share_outlet_left", "share_outlet_right", "wall_seconds"])
+                  ["share_outlet_left", "share_outlet_right", "p_work_mW@0.1", "px_uNs@0.037",
+                   "gas_px_uNs@0.037",
+                   "raised_uJ@0.1", "wall_seconds"])
 
 
 def write_tables(out_dir, name, header, table, extra_lines=()):
