@@ -6,11 +6,13 @@
 reads SWEEP_DIR/results.csv and each finished variant's folder (runout.csv, summary.json,
 log.txt, the particle snapshots of run.h5) and writes into DIR (default docs/fidelity):
 results.csv (the sweep's table as it is), stage1.csv (one row per variant: its reading, R_out
-at 0.1, 0.2 and 0.3 s, the fraction of the layer's parcels above z = 4 mm and 20 mm and the
+at 0.1, 0.2, 0.3 (0.5, 1.0) s, the fraction of the layer's parcels above z = 4 mm and 20 mm and the
 highest parcel centre at 0.037 s and 0.1 s, each outlet's share of the established jet's
-outflow, the wall time) and table.md (the same as a table, and Case 1 minus Case 2 of R_out at
-0.3 s per reading). Works on a partial sweep: variants not finished are listed with their
-status only.
+outflow, the budget figures of budgets(), the wall time), rout_t.csv (R_out(t) of every
+variant) and table.md (the same as a table, and Case 1 minus Case 2 of R_out at
+0.3 s per reading). The fraction of the parcels near the right end wall (x > 0.18 m) at
+0.1 s compares Case 1 with Case 2 (the paper: Case 1 has high concentrations there). Works on
+a partial sweep: variants not finished are listed with their status only.
 
 Every parcel stands for the same mass (one diameter, one density), so a fraction of parcels is
 a fraction of the layer's mass; parcels that left through an outlet are not above any height.
@@ -33,7 +35,8 @@ except ImportError:  # the fractions are left empty
 
 HEIGHTS = (0.004, 0.02)  # [m]
 SNAPSHOT_TIMES = (0.037, 0.1)  # [s]
-RUNOUT_TIMES = (0.1, 0.2, 0.3)  # [s]
+RUNOUT_TIMES = (0.1, 0.2, 0.3, 0.5, 1.0)  # [s]; the later ones empty for runs to 0.3 s
+RIGHT_WALL_BAND = 0.18  # [m]: "near the right end wall", the last 20 mm of the box (x_max 0.2 m)
 
 
 def reading(row):
@@ -62,7 +65,7 @@ def runout_at(folder, times):
 
 def fractions_above(folder, parcels):
     """{(t, h): fraction of the initial parcels above h at the snapshot nearest t; (t, "top"):
-    the highest parcel centre then [m]}."""
+    the highest parcel centre then [m]; (t, "right"): the fraction with x > RIGHT_WALL_BAND}."""
     result = {}
     path = os.path.join(folder, "run.h5")
     if h5py is None or not os.path.exists(path) or not parcels:
@@ -79,6 +82,8 @@ def fractions_above(folder, parcels):
             for h in HEIGHTS:
                 result[(t, h)] = float((z > h).sum()) / parcels
             result[(t, "top")] = float(z.max()) if len(z) else None
+            x = near[1]["position"][:, 0]
+            result[(t, "right")] = float((x > RIGHT_WALL_BAND).sum()) / parcels
     return result
 
 
@@ -214,6 +219,8 @@ def metrics(folder):
             out[f"above_{h}@{t}"] = "" if v is None else f"{v:.4f}"
         top = fr.get((t, "top"))
         out[f"top_mm@{t}"] = "" if top is None else f"{1e3 * top:.2f}"
+    right = fr.get((0.1, "right"))
+    out["right_wall@0.1"] = "" if right is None else f"{right:.4f}"
     shares = outlet_shares(folder)
     out["share_outlet_left"] = fmt(shares.get("outlet_left"), 3)
     out["share_outlet_right"] = fmt(shares.get("outlet_right"), 3)
@@ -224,7 +231,7 @@ def metrics(folder):
 
 METRIC_COLUMNS = ([f"R_out@{t}" for t in RUNOUT_TIMES] +
                   [f"above_{h}@{t}" for t in SNAPSHOT_TIMES for h in HEIGHTS] +
-                  [f"top_mm@{t}" for t in SNAPSHOT_TIMES] +
+                  [f"top_mm@{t}" for t in SNAPSHOT_TIMES] + ["right_wall@0.1"] +
                   ["share_outlet_left", "share_outlet_right", "p_work_mW@0.1", "px_uNs@0.037",
                    "gas_px_uNs@0.037",
                    "raised_uJ@0.1", "wall_seconds"])

@@ -15,9 +15,10 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import rout_sensitivity_report as stage1  # noqa: E402
 
 
-def report(default_out, stage, label):
-    """Writes the table of a one-axis study (the axis `label` names each variant)."""
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def report(default_out, stage, label, doc=__doc__):
+    """Writes the table of a one-axis study (the axis `label` names each variant); `doc` is
+    the calling script's docstring, for its --help."""
+    ap = argparse.ArgumentParser(description=doc.splitlines()[0])
     ap.add_argument("sweep_dir")
     ap.add_argument("--out", default=default_out)
     args = ap.parse_args()

@@ -1,0 +1,72 @@
+#!/usr/bin/python3
+"""R_out(t) of every variant of the R_out study (docs/fidelity.md), the paper's plateaus marked.
+
+    scripts/rout_figure.py [--docs docs/fidelity] [--out docs/fidelity/rout_t.png]
+
+Reads the rout_t.csv that each stage's report writes (stage 1 in DOCS, stage 2 in
+DOCS/switches, stage 3 in DOCS/combinations; a stage not yet run is left out) and draws one
+panel per stage. Variants whose R_out stays 0 share one grey line (their names are in the
+stage's table.md), so that the legend lists those that move. Needs Debian's Python with matplotlib.
+"""
+import argparse
+import csv
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from make_figures import PAPER_PLATEAUS, plt  # noqa: E402
+
+STAGES = [("", "Stage 1: the readings of the case"),
+          ("switches", "Stage 2: one switch at a time (low outlets)"),
+          ("combinations", "Stage 3: Eq. 5 as printed, top face, combinations")]
+
+
+def read_series(path):
+    """{variant: ([t], [R_out %])} in file order."""
+    series = {}
+    with open(path, newline="") as f:
+        for row in csv.DictReader(f):
+            t, r = series.setdefault(row["variant"], ([], []))
+            t.append(float(row["t"]))
+            r.append(float(row["R_out"]))
+    return series
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--docs", default="docs/fidelity")
+    ap.add_argument("--out", default=None)
+    args = ap.parse_args()
+    out = args.out or os.path.join(args.docs, "rout_t.png")
+    panels = [(os.path.join(args.docs, sub, "rout_t.csv"), title) for sub, title in STAGES]
+    panels = [(p, title) for p, title in panels if os.path.exists(p)]
+    fig, axes = plt.subplots(1, len(panels), figsize=(5.5 * len(panels), 6.5), squeeze=False)
+    for ax, (path, title) in zip(axes[0], panels):
+        series = read_series(path)
+        flat = [v for v, (_, r) in series.items() if max(r, default=0.0) <= 0.0]
+        t_end = max((t[-1] for t, _ in series.values() if t), default=0.3)
+        for v, (t, r) in series.items():
+            if v not in flat:
+                ax.plot(t, r, label=v, lw=1.4)
+        if flat:
+            ax.plot([0.0, t_end], [0.0, 0.0], color="0.6", lw=2.5,
+                    label=f"the other {len(flat)} variants: 0 %")
+        for label, value, dashes in PAPER_PLATEAUS:
+            ax.axhline(value, color="k", lw=0.8, linestyle=dashes, label=label)
+        ax.set_xlim(0.0, t_end)
+        ax.set_ylim(-2.0, 100.0)
+        ax.set_xlabel("t [s]")
+        ax.set_ylabel("R_out [%]")
+        ax.set_title(title, fontsize=10)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=6.5, loc="upper left", bbox_to_anchor=(0.0, -0.14), ncol=1,
+                  frameon=False)
+    fig.suptitle("Run-out rate R_out(t) of the study's variants (paper Eq. 8; the paper's "
+                 "plateaus a reference, not a target)", fontsize=11)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    print(out)
+
+
+if __name__ == "__main__":
+    main()
