@@ -14,4 +14,4 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import rout_switches_report  # noqa: E402
 
 if __name__ == "__main__":
-    rout_switches_report.report("docs/fidelity/quick", "quick", "variant", __doc__)
+    rout_switches_report.report("docs/fidelity/quick", "quick", "name", __doc__)

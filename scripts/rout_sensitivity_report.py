@@ -273,7 +273,12 @@ def read_sweep(sweep_dir, out_dir):
     os.makedirs(out_dir, exist_ok=True)
     shutil.copyfile(source, os.path.join(out_dir, "results.csv"))
     with open(source, newline="") as f:
-        return list(csv.DictReader(f))
+        rows = csv.reader(f)
+        header = next(rows, [])
+        # A column named twice (an axis named like one of the sweep's own columns, e.g.
+        # "variant", the folder): the first keeps the name, the axis gets "<name>_axis".
+        names = [h if h not in header[:i] else h + "_axis" for i, h in enumerate(header)]
+        return [dict(zip(names, r)) for r in rows]
 
 
 def main():

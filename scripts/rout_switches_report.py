@@ -26,7 +26,7 @@ def report(default_out, stage, label, doc=__doc__):
     header = ["index", label, "status"] + stage1.METRIC_COLUMNS
     table, series = [], {}
     for r in rows:
-        name = r.get(label, "").strip("'\"")
+        name = r.get(label + "_axis", r.get(label, "")).strip("'\"")
         out = {"index": r["index"], label: name, "status": r["status"]}
         if r["status"] == "finished":
             folder = os.path.join(args.sweep_dir, "variants", r["variant"])
