@@ -9,6 +9,7 @@
 #include "kernels/gas/two_layer.hpp"
 #include "kernels/gas/wall_functions.hpp"
 #include "src/gas/cell_loops.hpp"
+#include "src/gas/face_diffusivity.hpp"
 #include "src/gas/gas_solver.hpp"
 
 namespace pollen::gas {
@@ -51,6 +52,8 @@ void GasSolver::assemble_momentum(int a, double dt) {
   const bool turbulent = set.turbulence == TurbulenceModel::k_epsilon;
   const double alpha = set.relax_velocity;
   const double gamma = set.central_blend;
+  // Across the faces, the two-layer treatment takes the span's conductance (face_diffusivity.hpp).
+  const bool wall_span = turbulent && set.wall_treatment == WallTreatment::two_layer;
   SevenPointSystem& sys = m_momentum[a];
   Field* nb[3][2] = {{&sys.a_w, &sys.a_e}, {&sys.a_s, &sys.a_n}, {&sys.a_b, &sys.a_t}};
 
@@ -85,13 +88,14 @@ void GasSolver::assemble_momentum(int a, double dt) {
       } else {
         f_plus = 0.5 * (flux[i] + flux[i + sa]);
         f_minus = -0.5 * (flux[i - sd] + flux[i - sd + sa]);
-        auto edge = [&](std::size_t j) {  // eps (nu + nu_t) on the edge of 4 cells
-          return 0.25 *
-                 (eps[j] * (nu + nut[j]) + eps[j + sa] * (nu + nut[j + sa]) +
-                  eps[j + sd] * (nu + nut[j + sd]) + eps[j + sa + sd] * (nu + nut[j + sa + sd]));
+        auto edge = [&](std::size_t j, int level) {  // eps (nu + nu_t) on the edge of 4 cells
+          const double lo = 0.5 * (eps[j] * (nu + nut[j]) + eps[j + sa] * (nu + nut[j + sa]));
+          const double hi =
+              0.5 * (eps[j + sd] * (nu + nut[j + sd]) + eps[j + sa + sd] * (nu + nut[j + sa + sd]));
+          return face_diffusivity(g, d, level, lo, hi, wall_span);
         };
-        gam_plus = rho * edge(i);
-        gam_minus = rho * edge(i - sd);
+        gam_plus = rho * edge(i, c[d]);
+        gam_minus = rho * edge(i - sd, c[d] - 1);
       }
       net_out += f_plus + f_minus;
       for (int side = 0; side < 2; ++side) {

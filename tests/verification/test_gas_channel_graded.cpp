@@ -77,12 +77,14 @@ ChannelResult run_channel(double y_plus_target, const std::vector<std::string>& 
   return r;
 }
 
-// The first cell centre at y+ 1, 5 and 30, and the tolerances of u_tau against the DNS's.
-// 3 % at y+ 1 (the two-layer model resolving the sublayer: measured +0.8 %). At y+ 5 and 30
-// the wall-adjacent cell spans the buffer layer or reaches into the log layer, and the
-// measured errors, +7.1 % and +3.8 % (the standard wall functions on the y+ 30 grid: -5.0 %),
-// exceed the 3 % sought: these bounds hold the present accuracy so that a change that worsens
-// it fails (docs/gas.md, "Wall treatment"), they are not the goal.
+// The first cell centre at y+ 1, 5 and 30, and the tolerances of u_tau against the DNS's:
+// 3 %, the accuracy sought, at y+ 1 (the two-layer model resolving the sublayer: measured
+// +0.70 %) and y+ 30 (+2.25 %; the standard wall functions on that grid: -5.0 %). At y+ 5 the
+// wall cell spans the buffer layer (y+ 0 to 11) and the measured +5.2 % exceeds the 3 %
+// sought: that bound, 6 %, holds the present accuracy so that a change that worsens it fails
+// (docs/gas.md, "Wall treatment"); it is not the goal. Part of each error is the channel's
+// development: u_tau from the pressure gradient still falls by 0.4-0.6 % per 0.1 of the
+// length at the measuring window (75-85 % of 60 half-heights).
 struct ChannelCase {
   double y_plus, u_tau_tolerance, profile_tolerance;
 };
@@ -100,11 +102,12 @@ TEST_P(ChannelAtFirstCellHeight, FrictionVelocityAndProfileFollowTheDns) {
 }
 
 // Profile: U+ (scaled by the DNS's u_tau) at the DNS rows above the first centre; measured
-// worst 2.4 %, 10.8 % (at the first row, y+ 5.4) and 3.0 %.
+// worst 2.4 %, 7.3 % (at the first two rows, y+ 5.4 and 10.9) and 3.9 % (at y+ 54, read by
+// linear interpolation between centres at y+ 31 and 98).
 INSTANTIATE_TEST_SUITE_P(GasGraded, ChannelAtFirstCellHeight,
                          ::testing::Values(ChannelCase{1.0, 0.03, 0.03},
-                                           ChannelCase{5.0, 0.08, 0.12},
-                                           ChannelCase{30.0, 0.05, 0.04}));
+                                           ChannelCase{5.0, 0.06, 0.08},
+                                           ChannelCase{30.0, 0.03, 0.045}));
 
 }  // namespace
 }  // namespace pollen

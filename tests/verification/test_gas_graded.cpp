@@ -68,6 +68,29 @@ TEST(TwoLayer, SpaldingThroughANodeHasTheWallLimits) {
   EXPECT_NEAR(gas::spalding_wall_production(1.0, nu, y, u_plus, c), expected, 1e-2 * expected);
 }
 
+// The span conductance of kernels/gas/two_layer.hpp against the integral it stands for,
+// (y_hi - y_lo) / integral dy / g(y), by the midpoint rule on 10^5 steps (relative error about
+// 1e-10), for g a power of y: m = 1 (the log layer, g = kappa u_tau y: the velocity difference
+// across the span is then the log law's), m = 3 and 2.2 (the eddy viscosity's rise through the
+// sublayer and the buffer layer), m = 0 (nu alone: g itself) and m = 0.999999 (the limit of the
+// closed form's q / (e^q - 1)). Tolerance 1e-8 relative.
+TEST(TwoLayer, SpanConductanceIsTheIntegralForAPowerOfTheWallDistance) {
+  const double y_lo = 2e-5, y_hi = 9e-5;
+  for (double m : {0.0, 1.0, 3.0, 0.999999, 2.2}) {
+    auto g = [&](double y) { return 1.5e-5 * std::pow(y / y_lo, m); };
+    const int n = 100000;
+    double integral = 0.0;
+    for (int i = 0; i < n; ++i)
+      integral += (y_hi - y_lo) / n / g(y_lo + (i + 0.5) * (y_hi - y_lo) / n);
+    const double expected = (y_hi - y_lo) / integral;
+    const double got = gas::wall_span_diffusivity(g(y_lo), g(y_hi), y_lo, y_hi);
+    EXPECT_NEAR(got, expected, 1e-8 * expected) << "m = " << m;
+  }
+  // Order of the arguments: the span from the other side gives the same conductance.
+  EXPECT_DOUBLE_EQ(gas::wall_span_diffusivity(3.0, 5.0, 1.0, 2.0),
+                   gas::wall_span_diffusivity(5.0, 3.0, 2.0, 1.0));
+}
+
 // The grading keys: each bad value fails naming its key; a coupled case refuses cells thinner
 // than its parcels.
 std::string gas_case_error(const std::string& file, const std::vector<std::string>& sets,
