@@ -1,12 +1,16 @@
 #!/usr/bin/python3
 """R_out(t) of every variant of the R_out study (docs/fidelity.md), the paper's plateaus marked.
 
-    scripts/rout_figure.py [--docs docs/fidelity] [--out docs/fidelity/rout_t.png]
+    scripts/rout_figure.py [--docs docs/fidelity]
 
-Reads the rout_t.csv that each stage's report writes (stage 1 in DOCS, stage 2 in
+writes DOCS/rout_t.png and DOCS/fig6_both_cases.png. The first reads the rout_t.csv that each
+stage's report writes (stage 1 in DOCS, stage 2 in
 DOCS/switches, stage 3 in DOCS/combinations; a stage not yet run is left out) and draws one
 panel per stage. Variants whose R_out stays 0 share one grey line (their names are in the
-stage's table.md), so that the legend lists those that move. Needs Debian's Python with matplotlib.
+stage's table.md), so that the legend lists those that move. The second is the paper's
+Fig. 6 for both cases: the shipped reading (stage 1, two-way, outlets on the top face) and the
+one reading that empties the box (stage 3, outlets low on the end walls, one-way, to 2 s).
+Needs Debian's Python with matplotlib.
 """
 import argparse
 import csv
@@ -32,12 +36,51 @@ def read_series(path):
     return series
 
 
+# (stage folder, variant label, legend, colour, line style) of fig6_both_cases.png
+FIG6_LINES = [
+    ("", "Case 2, top face, two_way, established", "Case 2, shipped reading (run to 0.3 s)", "C0",
+     "-"),
+    ("", "Case 1, top face, two_way, established", "Case 1, shipped reading (run to 0.3 s)", "C3",
+     "-"),
+    ("combinations", "low_one_way_2s", "Case 2, low outlets, one-way", "C0", "--"),
+    ("combinations", "low_one_way_case1_2s", "Case 1, low outlets, one-way", "C3", "--"),
+]
+
+
+def fig6_both_cases(docs, out):
+    """R_out(t) of both cases for the shipped reading and the one that empties the box."""
+    fig, ax = plt.subplots(figsize=(7.0, 4.8))
+    cache, t_end = {}, 0.3
+    for sub, label, legend, colour, style in FIG6_LINES:
+        path = os.path.join(docs, sub, "rout_t.csv")
+        if not os.path.exists(path):
+            continue
+        series = cache.setdefault(path, read_series(path))
+        if label in series:
+            t, r = series[label]
+            ax.plot(t, r, color=colour, linestyle=style, lw=1.6, label=legend)
+            t_end = max(t_end, t[-1])
+    for label, value, dashes in PAPER_PLATEAUS:
+        ax.axhline(value, color="k", lw=0.8, linestyle=dashes, label=label)
+    ax.set_xlim(0.0, t_end)
+    ax.set_ylim(-2.0, 100.0)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("R_out [%]")
+    ax.set_title("Run-out rate, both cases (paper Fig. 6): the shipped reading and the\n"
+                 "one reading of the study that empties the box (not physical: one-way)",
+                 fontsize=10)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, loc="center right")
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    print(out)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--docs", default="docs/fidelity")
-    ap.add_argument("--out", default=None)
     args = ap.parse_args()
-    out = args.out or os.path.join(args.docs, "rout_t.png")
+    out = os.path.join(args.docs, "rout_t.png")
     panels = [(os.path.join(args.docs, sub, "rout_t.csv"), title) for sub, title in STAGES]
     panels = [(p, title) for p, title in panels if os.path.exists(p)]
     fig, axes = plt.subplots(1, len(panels), figsize=(5.5 * len(panels), 6.5), squeeze=False)
@@ -66,6 +109,7 @@ def main():
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     print(out)
+    fig6_both_cases(args.docs, os.path.join(args.docs, "fig6_both_cases.png"))
 
 
 if __name__ == "__main__":

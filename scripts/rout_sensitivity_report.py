@@ -6,7 +6,7 @@
 reads SWEEP_DIR/results.csv and each finished variant's folder (runout.csv, summary.json,
 log.txt, the particle snapshots of run.h5) and writes into DIR (default docs/fidelity):
 results.csv (the sweep's table as it is), stage1.csv (one row per variant: its reading, R_out
-at 0.1, 0.2, 0.3 (0.5, 1.0) s, the fraction of the layer's parcels above z = 4 mm and 20 mm and the
+at 0.1, 0.2, 0.3 (0.5, 1, 2) s, the fraction of the layer's parcels above z = 4 mm and 20 mm and the
 highest parcel centre at 0.037 s and 0.1 s, each outlet's share of the established jet's
 outflow, the budget figures of budgets(), the wall time), rout_t.csv (R_out(t) of every
 variant) and table.md (the same as a table, and Case 1 minus Case 2 of R_out at
@@ -35,7 +35,7 @@ except ImportError:  # the fractions are left empty
 
 HEIGHTS = (0.004, 0.02)  # [m]
 SNAPSHOT_TIMES = (0.037, 0.1)  # [s]
-RUNOUT_TIMES = (0.1, 0.2, 0.3, 0.5, 1.0)  # [s]; the later ones empty for runs to 0.3 s
+RUNOUT_TIMES = (0.1, 0.2, 0.3, 0.5, 1.0, 2.0)  # [s]; the later ones empty for shorter runs
 RIGHT_WALL_BAND = 0.18  # [m]: "near the right end wall", the last 20 mm of the box (x_max 0.2 m)
 
 
