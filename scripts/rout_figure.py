@@ -8,8 +8,9 @@ stage's report writes (stage 1 in DOCS, stage 2 in
 DOCS/switches, stage 3 in DOCS/combinations; a stage not yet run is left out) and draws one
 panel per stage. Variants whose R_out stays 0 share one grey line (their names are in the
 stage's table.md), so that the legend lists those that move. The second is the paper's
-Fig. 6 for both cases: the shipped reading (stage 1, two-way, outlets on the top face) and the
-one reading that empties the box (stage 3, outlets low on the end walls, one-way, to 2 s).
+Fig. 6 for both cases: the shipped reading (single runs to 1 s, two-way, outlets on the top
+face) and the one reading that empties the box (stage 3, outlets low on the end walls, one-way,
+to 2 s).
 Needs Debian's Python with matplotlib.
 """
 import argparse
@@ -38,10 +39,8 @@ def read_series(path):
 
 # (stage folder, variant label, legend, colour, line style) of fig6_both_cases.png
 FIG6_LINES = [
-    ("", "Case 2, top face, two_way, established", "Case 2, shipped reading (run to 0.3 s)", "C0",
-     "-"),
-    ("", "Case 1, top face, two_way, established", "Case 1, shipped reading (run to 0.3 s)", "C3",
-     "-"),
+    ("single", "shipped_case2_1s", "Case 2, shipped reading", "C0", "-"),
+    ("single", "shipped_case1_1s", "Case 1, shipped reading", "C3", "-"),
     ("combinations", "low_one_way_2s", "Case 2, low outlets, one-way", "C0", "--"),
     ("combinations", "low_one_way_case1_2s", "Case 1, low outlets, one-way", "C3", "--"),
 ]

@@ -1,10 +1,11 @@
 #!/usr/bin/python3
 """The R_out study's single runs (docs/fidelity.md, stage 4): the metrics of run folders.
 
-    scripts/rout_single_report.py NAME=RUN_DIR [NAME=RUN_DIR ...] --out CSV
+    scripts/rout_single_report.py NAME=RUN_DIR [NAME=RUN_DIR ...] --out DIR
 
-writes one row per run (its name and the metric columns of scripts/rout_sensitivity_report.py)
-to CSV; a folder that is not a finished run (no summary.json) is left out with a warning.
+writes DIR/single_runs.csv, one row per run (its name and the metric columns of
+scripts/rout_sensitivity_report.py), and DIR/rout_t.csv, their R_out(t); a folder that is not a
+finished run (no summary.json) is left out with a warning.
 """
 import argparse
 import csv
@@ -21,7 +22,9 @@ def main():
     ap.add_argument("--out", required=True)
     args = ap.parse_args()
     header = ["run"] + stage1.METRIC_COLUMNS
-    with open(args.out, "w", newline="") as f:
+    os.makedirs(args.out, exist_ok=True)
+    series = {}
+    with open(os.path.join(args.out, "single_runs.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=header)
         w.writeheader()
         for item in args.runs:
@@ -32,6 +35,8 @@ def main():
             row = {"run": name}
             row.update(stage1.metrics(folder))
             w.writerow({k: row.get(k, "") for k in header})
+            series[name] = folder
+    stage1.write_series(args.out, series)
 
 
 if __name__ == "__main__":

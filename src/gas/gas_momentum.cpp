@@ -52,7 +52,8 @@ void GasSolver::assemble_momentum(int a, double dt) {
   const bool turbulent = set.turbulence == TurbulenceModel::k_epsilon;
   const double alpha = set.relax_velocity;
   const double gamma = set.central_blend;
-  // Across the faces, the two-layer treatment takes the span's conductance (face_diffusivity.hpp).
+  // Across the faces between two interior centres the two-layer treatment takes the span's
+  // conductance (face_diffusivity.hpp); the standard wall functions the plain mean of 4 cells.
   const bool wall_span = turbulent && set.wall_treatment == WallTreatment::two_layer;
   SevenPointSystem& sys = m_momentum[a];
   Field* nb[3][2] = {{&sys.a_w, &sys.a_e}, {&sys.a_s, &sys.a_n}, {&sys.a_b, &sys.a_t}};
@@ -89,10 +90,11 @@ void GasSolver::assemble_momentum(int a, double dt) {
         f_plus = 0.5 * (flux[i] + flux[i + sa]);
         f_minus = -0.5 * (flux[i - sd] + flux[i - sd + sa]);
         auto edge = [&](std::size_t j, int level) {  // eps (nu + nu_t) on the edge of 4 cells
-          const double lo = 0.5 * (eps[j] * (nu + nut[j]) + eps[j + sa] * (nu + nut[j + sa]));
-          const double hi =
-              0.5 * (eps[j + sd] * (nu + nut[j + sd]) + eps[j + sa + sd] * (nu + nut[j + sa + sd]));
-          return face_diffusivity(g, d, level, lo, hi, wall_span);
+          const double a0 = eps[j] * (nu + nut[j]), a1 = eps[j + sa] * (nu + nut[j + sa]);
+          const double b0 = eps[j + sd] * (nu + nut[j + sd]);
+          const double b1 = eps[j + sa + sd] * (nu + nut[j + sa + sd]);
+          if (!wall_span || level < 1 || level >= g.cells[d]) return 0.25 * (a0 + a1 + b0 + b1);
+          return face_diffusivity(g, d, level, 0.5 * (a0 + a1), 0.5 * (b0 + b1));
         };
         gam_plus = rho * edge(i, c[d]);
         gam_minus = rho * edge(i - sd, c[d] - 1);
