@@ -37,6 +37,18 @@ def read_series(path):
     return series
 
 
+def axes_of_runout(ax, t_end, title):
+    """The paper's plateaus, the axes from 0 to t_end and 0 to 100 %, the title and a grid."""
+    for label, value, dashes in PAPER_PLATEAUS:
+        ax.axhline(value, color="k", lw=0.8, linestyle=dashes, label=label)
+    ax.set_xlim(0.0, t_end)
+    ax.set_ylim(-2.0, 100.0)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("R_out [%]")
+    ax.set_title(title, fontsize=10)
+    ax.grid(alpha=0.3)
+
+
 # (stage folder, variant label, legend, colour, line style) of fig6_both_cases.png
 FIG6_LINES = [
     ("single", "shipped_case2_1s", "Case 2, shipped reading", "C0", "-"),
@@ -59,16 +71,8 @@ def fig6_both_cases(docs, out):
             t, r = series[label]
             ax.plot(t, r, color=colour, linestyle=style, lw=1.6, label=legend)
             t_end = max(t_end, t[-1])
-    for label, value, dashes in PAPER_PLATEAUS:
-        ax.axhline(value, color="k", lw=0.8, linestyle=dashes, label=label)
-    ax.set_xlim(0.0, t_end)
-    ax.set_ylim(-2.0, 100.0)
-    ax.set_xlabel("t [s]")
-    ax.set_ylabel("R_out [%]")
-    ax.set_title("Run-out rate, both cases (paper Fig. 6): the shipped reading and the\n"
-                 "one reading of the study that empties the box (not physical: one-way)",
-                 fontsize=10)
-    ax.grid(alpha=0.3)
+    axes_of_runout(ax, t_end, "Run-out rate, both cases (paper Fig. 6): the shipped reading and "
+                   "the\none reading of the study that empties the box (not physical: one-way)")
     ax.legend(fontsize=8, loc="center right")
     fig.tight_layout()
     fig.savefig(out, dpi=110)
@@ -93,14 +97,7 @@ def main():
         if flat:
             ax.plot([0.0, t_end], [0.0, 0.0], color="0.6", lw=2.5,
                     label=f"the other {len(flat)} variants: 0 %")
-        for label, value, dashes in PAPER_PLATEAUS:
-            ax.axhline(value, color="k", lw=0.8, linestyle=dashes, label=label)
-        ax.set_xlim(0.0, t_end)
-        ax.set_ylim(-2.0, 100.0)
-        ax.set_xlabel("t [s]")
-        ax.set_ylabel("R_out [%]")
-        ax.set_title(title, fontsize=10)
-        ax.grid(alpha=0.3)
+        axes_of_runout(ax, t_end, title)
         ax.legend(fontsize=6.5, loc="upper left", bbox_to_anchor=(0.0, -0.14), ncol=1,
                   frameon=False)
     fig.suptitle("Run-out rate R_out(t) of the study's variants (paper Eq. 8; the paper's "
