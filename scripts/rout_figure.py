@@ -4,8 +4,8 @@
     scripts/rout_figure.py [--docs docs/fidelity]
 
 writes DOCS/rout_t.png and DOCS/fig6_both_cases.png. The first reads the rout_t.csv that each
-stage's report writes (stage 1 in DOCS, stage 2 in
-DOCS/switches, stage 3 in DOCS/combinations; a stage not yet run is left out) and draws one
+stage's report writes (stage 1 in DOCS, stage 2 in DOCS/switches and DOCS/switches_top, stage
+3 in DOCS/combinations; a stage not yet run is left out) and draws one
 panel per stage. Variants whose R_out stays 0 share one grey line (their names are in the
 stage's table.md), so that the legend lists those that move. The second is the paper's
 Fig. 6 for both cases: the shipped reading (single runs to 1 s, two-way, outlets on the top
@@ -23,6 +23,7 @@ from make_figures import PAPER_PLATEAUS, plt  # noqa: E402
 
 STAGES = [("", "Stage 1: the readings of the case"),
           ("switches", "Stage 2: one switch at a time (low outlets)"),
+          ("switches_top", "Stage 2 on the top-face outlets"),
           ("combinations", "Stage 3: Eq. 5 as printed, top face, combinations")]
 
 
@@ -95,8 +96,9 @@ def main():
             if v not in flat:
                 ax.plot(t, r, label=v, lw=1.4)
         if flat:
+            other = "the other " if len(flat) < len(series) else "all "
             ax.plot([0.0, t_end], [0.0, 0.0], color="0.6", lw=2.5,
-                    label=f"the other {len(flat)} variants: 0 %")
+                    label=f"{other}{len(flat)} variants: 0 %")
         axes_of_runout(ax, t_end, title)
         ax.legend(fontsize=6.5, loc="upper left", bbox_to_anchor=(0.0, -0.14), ncol=1,
                   frameon=False)

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# The whole R_out study of docs/fidelity.md in one command, about 1 h 25 min on 2 cores:
-# stages 1-3 (scripts/study.sh, each committing its table as variants finish), the single runs
-# beside them (sweeps/single/, continued from their checkpoints when interrupted), their table
-# docs/fidelity/single_runs.csv and the figures (scripts/rout_figure.py), committed at the end.
+# The whole R_out study of docs/fidelity.md in one command, about 1 h 50 min on 2 cores:
+# stages 1, 2 (on both outlet readings) and 3 (scripts/study.sh, each committing its table as
+# variants finish), the single runs beside them (sweeps/single/, continued from their
+# checkpoints when interrupted), their table docs/fidelity/single/ and the figures
+# (scripts/rout_figure.py), committed at the end.
 # Run it again after an interruption: what finished is skipped, what stopped goes on.
 #
 # usage: scripts/rout_study.sh      (the quick subset alone: cases/studies/rout_quick.toml)
@@ -13,6 +14,8 @@ pollen=${POLLEN:-build/release/pollen}
 
 scripts/study.sh cases/studies/rout_sensitivity.toml docs/fidelity --jobs 2 --threads 1
 scripts/study.sh cases/studies/rout_switches.toml docs/fidelity/switches --jobs 2 --threads 1
+scripts/study.sh cases/studies/rout_switches_top.toml docs/fidelity/switches_top --jobs 2 \
+  --threads 1
 scripts/study.sh cases/studies/rout_combinations.toml docs/fidelity/combinations --jobs 2 \
   --threads 1
 
