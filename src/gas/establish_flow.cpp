@@ -3,23 +3,47 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 namespace pollen::gas {
 
 namespace {
 
+// A line of progress at most every `interval` of wall time: on a fine grid a steady iteration
+// or a time step takes seconds, and a solve that prints nothing for half an hour looks hung.
+// Wall time decides only when a line is written, never what is computed.
+class ProgressClock {
+ public:
+  bool due() {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - m_last < interval) return false;
+    m_last = now;
+    return true;
+  }
+
+ private:
+  static constexpr std::chrono::seconds interval{30};
+  std::chrono::steady_clock::time_point m_last = std::chrono::steady_clock::now();
+};
+
 // Steady iterations until converged, stalled (see the header) or out of iterations.
 bool iterate_until_stalled(GasSolver& gas, const EstablishSettings& s, EstablishedFlow& flow,
                            const EstablishProgress& progress, const BetweenSteps& between_steps) {
   double best = HUGE_VAL;
   int best_at = 0;
+  ProgressClock clock;
   for (int it = 1; it <= s.max_iterations; ++it) {
     const StepReport r = gas.iterate_steady();
     between_steps();
     flow.iterations = it;
     if (r.converged) return true;
     if (r.residuals.continuity < 0.9 * best) best = r.residuals.continuity, best_at = it;
+    if (clock.due())
+      progress(fmt::format(
+          "steady iteration {}: continuity residual {:.3g}, best {:.3g} at iteration {} (a "
+          "stall after {} without a new best below 0.9 x it)",
+          it, r.residuals.continuity, best, best_at, s.stall_iterations));
     if (it - best_at >= s.stall_iterations) {
       progress(fmt::format(
           "the steady iterations stalled: continuity residual {:.3g} after {} iterations, no "
@@ -64,12 +88,17 @@ void step_until_settled(GasSolver& gas, const EstablishSettings& s, EstablishedF
   WindowMeans previous, current;
   current.outflow.assign(outlets.size(), 0.0);
   int windows = 0;
+  ProgressClock clock;
   for (std::int64_t n = 1; n <= max_steps; ++n) {
     const StepReport r = gas.step(s.dt);
     between_steps();
     flow.transient_steps = n;
     flow.transient_time = double(n) * s.dt;
     if (!r.converged) ++flow.unconverged_steps;
+    if (clock.due() && n % steps_per_window != 0)
+      progress(fmt::format("t = {:.4f} s: time step {} of the window ending at {} ({} s each)",
+                           flow.transient_time, n, (n / steps_per_window + 1) * steps_per_window,
+                           s.dt));
     current.energy += gas.kinetic_energy();
     for (std::size_t k = 0; k < outlets.size(); ++k)
       current.outflow[k] += gas.patch_outflow(outlets[k]);

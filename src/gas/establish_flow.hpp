@@ -11,6 +11,8 @@
 // Settled: the means over two successive windows of `window` seconds of the gas's kinetic
 // energy and of each outlet's volume flow differ by at most `tolerance` (relative to the mean
 // energy and to the inflow), after at least `min_windows` windows.
+// Both phases report a line of progress at least every 30 s of wall time (a fine grid takes
+// seconds per iteration), besides the line per window.
 #include <cstdint>
 #include <functional>
 #include <string>
