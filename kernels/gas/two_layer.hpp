@@ -52,6 +52,12 @@ inline double turbulence_reynolds(double y, double k, double nu) {
   return y * std::sqrt(std::max(k, 0.0)) / nu;
 }
 
+/// lambda of the blend (1 in the outer flow, 0 at the wall).
+inline double two_layer_blend(double re_y) {
+  const double width = 0.1 * kTwoLayerReynolds / std::atanh(0.98);
+  return 0.5 * (1.0 + std::tanh((re_y - kTwoLayerReynolds) / width));
+}
+
 /// The conductance of the span between two cell centres at distances y_lo and y_hi from a
 /// wall, as a diffusivity, from the centres' values g_lo and g_hi. The shear between two nodes
 /// is nearly constant, so the velocity difference is the shear times the integral of 1 / g
@@ -77,10 +83,48 @@ inline double wall_span_diffusivity(double g_lo, double g_hi, double y_lo, doubl
   return g_lo * (y_hi / y_lo - 1.0) / log_r * shape;
 }
 
-/// lambda of the blend (1 in the outer flow, 0 at the wall).
-inline double two_layer_blend(double re_y) {
-  const double width = 0.1 * kTwoLayerReynolds / std::atanh(0.98);
-  return 0.5 * (1.0 + std::tanh((re_y - kTwoLayerReynolds) / width));
+/// The near-wall layer's eddy viscosity as a function of the wall distance y and of
+/// s = k^(1/2): C_mu s l_mu, l_mu = c_l y (1 - exp(-y s / (nu A_mu))) (Chen & Patel 1988).
+inline double two_layer_near_eddy_viscosity(double s, double y, double nu,
+                                            const KEpsilonConstants& c) {
+  return c.c_mu * s * two_layer_cl(c) * y * -std::expm1(-y * s / (nu * kTwoLayerAMu));
+}
+
+/// The span conductance of wall_span_diffusivity, with the diffusivity between the centres in
+/// the near-wall layer shaped by the model itself rather than by a power of y: in the buffer
+/// layer nu_t rises through the damping factor 1 - exp(-Re_y / A_mu), steeper than any power
+/// through the two centres, and a power law still passes too much shear across a span from
+/// y+ 5 to 16 (a first cell at y+ 5 gave u_tau 5 % high with it). Between the centres
+///   g(y) = rho(y) (nu + C_mu s(y) l_mu(y, s(y))),
+/// with s = k^(1/2) linear in y and rho linear in y through g_lo / (nu + nu_t,model) at the
+/// two centres (1 in a clean channel; it carries the void fraction, and the centres' own eddy
+/// viscosity where it is not the model's of this wall distance, near corners); the integral of
+/// 1 / g by 6-point Gauss-Legendre. Where the centres leave the near-wall layer (the blend's
+/// lambda at the larger Re_y above 0) the result goes over to wall_span_diffusivity by that
+/// lambda; above lambda = 0.999 it is wall_span_diffusivity (the layer where nu_t = kappa
+/// u_tau y, which the power law holds exactly).
+inline double two_layer_span_diffusivity(double g_lo, double g_hi, double k_lo, double k_hi,
+                                         double y_lo, double y_hi, double nu,
+                                         const KEpsilonConstants& c) {
+  const double power = wall_span_diffusivity(g_lo, g_hi, y_lo, y_hi);
+  if (!(g_lo > 0.0 && g_hi > 0.0 && y_lo > 0.0 && y_hi > 0.0) || y_lo == y_hi) return power;
+  const double s_lo = std::sqrt(std::max(k_lo, 0.0)), s_hi = std::sqrt(std::max(k_hi, 0.0));
+  const double lambda =
+      two_layer_blend(std::max(y_lo * s_lo, y_hi * s_hi) / nu);  // Re_y at the farther centre
+  if (lambda > 0.999) return power;
+  const double r_lo = g_lo / (nu + two_layer_near_eddy_viscosity(s_lo, y_lo, nu, c));
+  const double r_hi = g_hi / (nu + two_layer_near_eddy_viscosity(s_hi, y_hi, nu, c));
+  // Gauss-Legendre abscissae on [0, 1] and weights summing to 1 (Abramowitz & Stegun 25.4.30).
+  constexpr double t[3] = {0.0337652428984240, 0.1693953067668677, 0.3806904069584015};
+  constexpr double w[3] = {0.0856622461895852, 0.1803807865240693, 0.2339569672863455};
+  double mean_resistance = 0.0;  // (1 / span) integral dy / g
+  for (int n = 0; n < 3; ++n)
+    for (const double f : {t[n], 1.0 - t[n]}) {
+      const double y = y_lo + f * (y_hi - y_lo), s = s_lo + f * (s_hi - s_lo);
+      const double r = r_lo + f * (r_hi - r_lo);
+      mean_resistance += w[n] / (r * (nu + two_layer_near_eddy_viscosity(s, y, nu, c)));
+    }
+  return lambda * power + (1.0 - lambda) / mean_resistance;
 }
 
 /// epsilon = k^(3/2) / l_eps in the near-wall layer. in: k > 0 (floored), y > 0.

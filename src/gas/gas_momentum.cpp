@@ -46,6 +46,7 @@ void GasSolver::assemble_momentum(int a, double dt) {
   const Field& u_old = m_old.velocity(a);
   const Field& eps = m_f.void_fraction;
   const Field& nut = m_f.nu_t;
+  const Field& tke = m_f.k;
   const Field& p = m_f.p;
   const Field& src = m_f.interphase_force[a];
   const Field& drag = m_f.interphase_drag[a];
@@ -94,7 +95,9 @@ void GasSolver::assemble_momentum(int a, double dt) {
           const double b0 = eps[j + sd] * (nu + nut[j + sd]);
           const double b1 = eps[j + sa + sd] * (nu + nut[j + sa + sd]);
           if (!wall_span || level < 1 || level >= g.cells[d]) return 0.25 * (a0 + a1 + b0 + b1);
-          return face_diffusivity(g, d, level, 0.5 * (a0 + a1), 0.5 * (b0 + b1));
+          return face_diffusivity(g, d, level, 0.5 * (a0 + a1), 0.5 * (b0 + b1),
+                                  0.5 * (tke[j] + tke[j + sa]),
+                                  0.5 * (tke[j + sd] + tke[j + sa + sd]), nu, set.k_eps);
         };
         gam_plus = rho * edge(i, c[d]);
         gam_minus = rho * edge(i - sd, c[d] - 1);

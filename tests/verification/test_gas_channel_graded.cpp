@@ -77,14 +77,11 @@ ChannelResult run_channel(double y_plus_target, const std::vector<std::string>& 
   return r;
 }
 
-// The first cell centre at y+ 1, 5 and 30, and the tolerances of u_tau against the DNS's:
-// 3 %, the accuracy sought, at y+ 1 (the two-layer model resolving the sublayer: measured
-// +0.70 %) and y+ 30 (+2.25 %; the standard wall functions on that grid: -5.0 %). At y+ 5 the
-// wall cell spans the buffer layer (y+ 0 to 11) and the measured +5.2 % exceeds the 3 %
-// sought: that bound, 6 %, holds the present accuracy so that a change that worsens it fails
-// (docs/gas.md, "Wall treatment"); it is not the goal. Part of each error is the channel's
-// development: u_tau from the pressure gradient still falls by 0.4-0.6 % per 0.1 of the
-// length at the measuring window (75-85 % of 60 half-heights).
+// The first cell centre at y+ 1, 5 and 30, and the tolerance of u_tau against the DNS's, 3 %
+// at all three (the accuracy sought; measured +0.19, +2.11 and +2.52 %; the standard wall
+// functions on the y+ 30 grid: -5.0 %). Part of each error is the channel's development: u_tau
+// from the pressure gradient still falls by 0.4-0.6 % per 0.1 of the length at the measuring
+// window (75-85 % of 60 half-heights).
 struct ChannelCase {
   double y_plus, u_tau_tolerance, profile_tolerance;
 };
@@ -102,11 +99,13 @@ TEST_P(ChannelAtFirstCellHeight, FrictionVelocityAndProfileFollowTheDns) {
 }
 
 // Profile: U+ (scaled by the DNS's u_tau) at the DNS rows above the first centre; measured
-// worst 2.4 %, 7.3 % (at the first two rows, y+ 5.4 and 10.9) and 3.9 % (at y+ 54, read by
-// linear interpolation between centres at y+ 31 and 98).
+// worst 2.6 %, 6.5 % and 3.7 %. At y+ 5 the worst is the row at y+ 10.9, read by linear
+// interpolation between the centres at y+ 5.1 and 16 across the buffer layer's bend (the DNS's
+// own profile read that way is 9 % low there): hence 8 %. At y+ 30 it is the row at y+ 54,
+// between centres at y+ 31 and 98.
 INSTANTIATE_TEST_SUITE_P(GasGraded, ChannelAtFirstCellHeight,
                          ::testing::Values(ChannelCase{1.0, 0.03, 0.03},
-                                           ChannelCase{5.0, 0.06, 0.08},
+                                           ChannelCase{5.0, 0.03, 0.08},
                                            ChannelCase{30.0, 0.03, 0.045}));
 
 }  // namespace

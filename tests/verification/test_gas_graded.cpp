@@ -91,6 +91,39 @@ TEST(TwoLayer, SpanConductanceIsTheIntegralForAPowerOfTheWallDistance) {
                    gas::wall_span_diffusivity(5.0, 3.0, 2.0, 1.0));
 }
 
+// The near-wall span: against the integral of 1 / g by the midpoint rule with g of the model's
+// form, k^(1/2) and the factor rho linear between the centres (air, a span from y+ 5 to 16 at
+// u_tau = 0.8 m/s, and one from the viscous sublayer; rho = 1 and a void fraction-like 0.7 to
+// 0.9); beyond the near-wall layer it is the power-law span (wall_span_diffusivity).
+TEST(TwoLayer, NearWallSpanConductanceIsTheIntegralOfTheModelsEddyViscosity) {
+  const gas::KEpsilonConstants c;
+  const double nu = 1.5e-5;
+  struct Span {
+    double y_lo, y_hi, k_lo, k_hi, r_lo, r_hi;
+  };
+  for (const Span& sp :
+       {Span{9.4e-5, 3.0e-4, 0.9, 2.7, 1.0, 1.0}, Span{9.4e-5, 3.0e-4, 0.9, 2.7, 0.7, 0.9},
+        Span{3.0e-4, 9.4e-5, 2.7, 0.9, 1.0, 1.0}, Span{1.0e-5, 3.0e-5, 0.01, 0.08, 1.0, 0.8}}) {
+    auto g = [&](double f) {
+      const double y = sp.y_lo + f * (sp.y_hi - sp.y_lo);
+      const double s = std::sqrt(sp.k_lo) + f * (std::sqrt(sp.k_hi) - std::sqrt(sp.k_lo));
+      const double r = sp.r_lo + f * (sp.r_hi - sp.r_lo);
+      return r * (nu + gas::two_layer_near_eddy_viscosity(s, y, nu, c));
+    };
+    const int n = 100000;
+    double mean_resistance = 0.0;
+    for (int i = 0; i < n; ++i) mean_resistance += 1.0 / n / g((i + 0.5) / n);
+    const double got =
+        gas::two_layer_span_diffusivity(g(0.0), g(1.0), sp.k_lo, sp.k_hi, sp.y_lo, sp.y_hi, nu, c);
+    // The lambda-weighted power-law part is below 1e-6 here (Re_y <= 100).
+    EXPECT_NEAR(got, 1.0 / mean_resistance, 1e-6 / mean_resistance) << sp.y_lo << " " << sp.k_lo;
+  }
+  // Far from the wall (Re_y of thousands) the power-law span, unchanged.
+  const double y_lo = 2e-3, y_hi = 3e-3, k = 2.0;
+  EXPECT_EQ(gas::two_layer_span_diffusivity(4e-4, 6e-4, k, k, y_lo, y_hi, nu, c),
+            gas::wall_span_diffusivity(4e-4, 6e-4, y_lo, y_hi));
+}
+
 // The grading keys: each bad value fails naming its key; a coupled case refuses cells thinner
 // than its parcels.
 std::string gas_case_error(const std::string& file, const std::vector<std::string>& sets,
