@@ -99,32 +99,35 @@ inline double two_layer_near_eddy_viscosity(double s, double y, double nu,
 /// with s = k^(1/2) linear in y and rho linear in y through g_lo / (nu + nu_t,model) at the
 /// two centres (1 in a clean channel; it carries the void fraction, and the centres' own eddy
 /// viscosity where it is not the model's of this wall distance, near corners); the integral of
-/// 1 / g by 6-point Gauss-Legendre. Where the centres leave the near-wall layer (the blend's
+/// 1 / g by 4-point Gauss-Legendre. Where the centres leave the near-wall layer (the blend's
 /// lambda at the larger Re_y above 0) the result goes over to wall_span_diffusivity by that
-/// lambda; above lambda = 0.999 it is wall_span_diffusivity (the layer where nu_t = kappa
-/// u_tau y, which the power law holds exactly).
+/// lambda (the layer where nu_t = kappa u_tau y, which the power law holds exactly).
 inline double two_layer_span_diffusivity(double g_lo, double g_hi, double k_lo, double k_hi,
                                          double y_lo, double y_hi, double nu,
                                          const KEpsilonConstants& c) {
-  const double power = wall_span_diffusivity(g_lo, g_hi, y_lo, y_hi);
-  if (!(g_lo > 0.0 && g_hi > 0.0 && y_lo > 0.0 && y_hi > 0.0) || y_lo == y_hi) return power;
+  if (!(g_lo > 0.0 && g_hi > 0.0 && y_lo > 0.0 && y_hi > 0.0) || y_lo == y_hi)
+    return wall_span_diffusivity(g_lo, g_hi, y_lo, y_hi);
   const double s_lo = std::sqrt(std::max(k_lo, 0.0)), s_hi = std::sqrt(std::max(k_hi, 0.0));
   const double lambda =
       two_layer_blend(std::max(y_lo * s_lo, y_hi * s_hi) / nu);  // Re_y at the farther centre
-  if (lambda > 0.999) return power;
+  // A weight under 1e-6 is taken as none (a relative change of the result below 1e-7).
+  if (lambda > 1.0 - 1e-6) return wall_span_diffusivity(g_lo, g_hi, y_lo, y_hi);
   const double r_lo = g_lo / (nu + two_layer_near_eddy_viscosity(s_lo, y_lo, nu, c));
   const double r_hi = g_hi / (nu + two_layer_near_eddy_viscosity(s_hi, y_hi, nu, c));
-  // Gauss-Legendre abscissae on [0, 1] and weights summing to 1 (Abramowitz & Stegun 25.4.30).
-  constexpr double t[3] = {0.0337652428984240, 0.1693953067668677, 0.3806904069584015};
-  constexpr double w[3] = {0.0856622461895852, 0.1803807865240693, 0.2339569672863455};
+  // 4-point Gauss-Legendre on [0, 1], weights summing to 1 (Abramowitz & Stegun 25.4.30): on
+  // spans from the sublayer to y+ 150 of ratio up to 3.2 within 1e-5 of the exact integral.
+  constexpr double t[2] = {0.0694318442029737, 0.3300094782075719};
+  constexpr double w[2] = {0.1739274225687269, 0.3260725774312731};
   double mean_resistance = 0.0;  // (1 / span) integral dy / g
-  for (int n = 0; n < 3; ++n)
+  for (int n = 0; n < 2; ++n)
     for (const double f : {t[n], 1.0 - t[n]}) {
       const double y = y_lo + f * (y_hi - y_lo), s = s_lo + f * (s_hi - s_lo);
       const double r = r_lo + f * (r_hi - r_lo);
       mean_resistance += w[n] / (r * (nu + two_layer_near_eddy_viscosity(s, y, nu, c)));
     }
-  return lambda * power + (1.0 - lambda) / mean_resistance;
+  const double model = 1.0 / mean_resistance;
+  if (lambda < 1e-6) return model;
+  return lambda * wall_span_diffusivity(g_lo, g_hi, y_lo, y_hi) + (1.0 - lambda) * model;
 }
 
 /// epsilon = k^(3/2) / l_eps in the near-wall layer. in: k > 0 (floored), y > 0.

@@ -58,6 +58,28 @@ void GasSolver::assemble_momentum(int a, double dt) {
   const bool wall_span = turbulent && set.wall_treatment == WallTreatment::two_layer;
   SevenPointSystem& sys = m_momentum[a];
   Field* nb[3][2] = {{&sys.a_w, &sys.a_e}, {&sys.a_s, &sys.a_n}, {&sys.a_b, &sys.a_t}};
+  // eps (nu + nu_t) on the edge of 4 cells along d above cell j: the plain mean.
+  auto edge_mean = [&](std::size_t j, int d) {
+    const std::size_t sd = g.stride(d);
+    return 0.25 * (eps[j] * (nu + nut[j]) + eps[j + sa] * (nu + nut[j + sa]) +
+                   eps[j + sd] * (nu + nut[j + sd]) + eps[j + sa + sd] * (nu + nut[j + sa + sd]));
+  };
+  if (wall_span) {
+    for (int d = 0; d < 3; ++d) {
+      if (d == a) continue;
+      Field& span = m_span_diffusivity[d];
+      if (span.size() != eps.size()) span.assign(eps.size(), 0.0);
+      const std::size_t sd = g.stride(d);
+      for_each_cell(g, [&](const Cell& c, std::size_t j) {
+        if (c[d] == g.cells[d]) return;  // the box surface: the wall law's
+        const double lo = 0.5 * (eps[j] * (nu + nut[j]) + eps[j + sa] * (nu + nut[j + sa]));
+        const double hi =
+            0.5 * (eps[j + sd] * (nu + nut[j + sd]) + eps[j + sa + sd] * (nu + nut[j + sa + sd]));
+        span[j] = face_diffusivity(g, d, c[d], lo, hi, 0.5 * (tke[j] + tke[j + sa]),
+                                   0.5 * (tke[j + sd] + tke[j + sa + sd]), nu, set.k_eps);
+      });
+    }
+  }
 
   for_each_cell(g, [&](const Cell& c, std::size_t i) {
     for (int d = 0; d < 3; ++d) (*nb[d][0])[i] = (*nb[d][1])[i] = 0.0;
@@ -90,17 +112,14 @@ void GasSolver::assemble_momentum(int a, double dt) {
       } else {
         f_plus = 0.5 * (flux[i] + flux[i + sa]);
         f_minus = -0.5 * (flux[i - sd] + flux[i - sd + sa]);
-        auto edge = [&](std::size_t j, int level) {  // eps (nu + nu_t) on the edge of 4 cells
-          const double a0 = eps[j] * (nu + nut[j]), a1 = eps[j + sa] * (nu + nut[j + sa]);
-          const double b0 = eps[j + sd] * (nu + nut[j + sd]);
-          const double b1 = eps[j + sa + sd] * (nu + nut[j + sa + sd]);
-          if (!wall_span || level < 1 || level >= g.cells[d]) return 0.25 * (a0 + a1 + b0 + b1);
-          return face_diffusivity(g, d, level, 0.5 * (a0 + a1), 0.5 * (b0 + b1),
-                                  0.5 * (tke[j] + tke[j + sa]),
-                                  0.5 * (tke[j + sd] + tke[j + sa + sd]), nu, set.k_eps);
-        };
-        gam_plus = rho * edge(i, c[d]);
-        gam_minus = rho * edge(i - sd, c[d] - 1);
+        if (wall_span) {  // on the box surface (c[d] at 1 or n) not used: the wall law's
+          const Field& span = m_span_diffusivity[d];
+          gam_plus = c[d] < g.cells[d] ? rho * span[i] : 0.0;
+          gam_minus = c[d] > 1 ? rho * span[i - sd] : 0.0;
+        } else {
+          gam_plus = rho * edge_mean(i, d);
+          gam_minus = rho * edge_mean(i - sd, d);
+        }
       }
       net_out += f_plus + f_minus;
       for (int side = 0; side < 2; ++side) {

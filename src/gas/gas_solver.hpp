@@ -149,6 +149,10 @@ class GasSolver {
   std::array<Field, 3> m_d;  // d of the velocity correction per face (kernels/gas/simple.hpp)
   SevenPointSystem m_pressure;
   Field m_p_correction;
+  // The two-layer treatment's diffusivity on the plus face of each cell along each axis
+  // across a momentum component (assemble_momentum): each face's span conductance once, not
+  // for both cells that share it. Empty with the standard wall functions.
+  std::array<Field, 3> m_span_diffusivity;
   std::unique_ptr<RedBlackSor> m_pressure_sor;  // packed copy of m_pressure's coefficients
   KEpsilonModel m_k_epsilon;                    // k and epsilon transport and its scratch
   double m_time = 0.0;

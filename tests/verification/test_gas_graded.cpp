@@ -115,8 +115,8 @@ TEST(TwoLayer, NearWallSpanConductanceIsTheIntegralOfTheModelsEddyViscosity) {
     for (int i = 0; i < n; ++i) mean_resistance += 1.0 / n / g((i + 0.5) / n);
     const double got =
         gas::two_layer_span_diffusivity(g(0.0), g(1.0), sp.k_lo, sp.k_hi, sp.y_lo, sp.y_hi, nu, c);
-    // The lambda-weighted power-law part is below 1e-6 here (Re_y <= 100).
-    EXPECT_NEAR(got, 1.0 / mean_resistance, 1e-6 / mean_resistance) << sp.y_lo << " " << sp.k_lo;
+    // Re_y <= 100: no power-law part. 2e-5: the 4-point rule on the steepest span (y+ 5-16).
+    EXPECT_NEAR(got, 1.0 / mean_resistance, 2e-5 / mean_resistance) << sp.y_lo << " " << sp.k_lo;
   }
   // Far from the wall (Re_y of thousands) the power-law span, unchanged.
   const double y_lo = 2e-3, y_hi = 3e-3, k = 2.0;
