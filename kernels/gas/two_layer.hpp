@@ -110,7 +110,8 @@ inline double two_layer_span_diffusivity(double g_lo, double g_hi, double k_lo, 
   const double s_lo = std::sqrt(std::max(k_lo, 0.0)), s_hi = std::sqrt(std::max(k_hi, 0.0));
   const double lambda =
       two_layer_blend(std::max(y_lo * s_lo, y_hi * s_hi) / nu);  // Re_y at the farther centre
-  // A weight under 1e-6 is taken as none (a relative change of the result below 1e-7).
+  // A weight under 1e-6 is taken as none (it would change the result by 1e-6 of the two
+  // forms' difference).
   if (lambda > 1.0 - 1e-6) return wall_span_diffusivity(g_lo, g_hi, y_lo, y_hi);
   const double r_lo = g_lo / (nu + two_layer_near_eddy_viscosity(s_lo, y_lo, nu, c));
   const double r_hi = g_hi / (nu + two_layer_near_eddy_viscosity(s_hi, y_hi, nu, c));

@@ -58,11 +58,11 @@ void GasSolver::assemble_momentum(int a, double dt) {
   const bool wall_span = turbulent && set.wall_treatment == WallTreatment::two_layer;
   SevenPointSystem& sys = m_momentum[a];
   Field* nb[3][2] = {{&sys.a_w, &sys.a_e}, {&sys.a_s, &sys.a_n}, {&sys.a_b, &sys.a_t}};
-  // eps (nu + nu_t) on the edge of 4 cells along d above cell j: the plain mean.
-  auto edge_mean = [&](std::size_t j, int d) {
-    const std::size_t sd = g.stride(d);
-    return 0.25 * (eps[j] * (nu + nut[j]) + eps[j + sa] * (nu + nut[j + sa]) +
-                   eps[j + sd] * (nu + nut[j + sd]) + eps[j + sa + sd] * (nu + nut[j + sa + sd]));
+  auto diffusivity = [&](std::size_t j) { return eps[j] * (nu + nut[j]); };  // eps (nu + nu_t)
+  // On the edge of 4 cells along d above cell j (stride sd): the plain mean.
+  auto edge_mean = [&](std::size_t j, std::size_t sd) {
+    return 0.25 *
+           (diffusivity(j) + diffusivity(j + sa) + diffusivity(j + sd) + diffusivity(j + sa + sd));
   };
   if (wall_span) {
     for (int d = 0; d < 3; ++d) {
@@ -72,9 +72,8 @@ void GasSolver::assemble_momentum(int a, double dt) {
       const std::size_t sd = g.stride(d);
       for_each_cell(g, [&](const Cell& c, std::size_t j) {
         if (c[d] == g.cells[d]) return;  // the box surface: the wall law's
-        const double lo = 0.5 * (eps[j] * (nu + nut[j]) + eps[j + sa] * (nu + nut[j + sa]));
-        const double hi =
-            0.5 * (eps[j + sd] * (nu + nut[j + sd]) + eps[j + sa + sd] * (nu + nut[j + sa + sd]));
+        const double lo = 0.5 * (diffusivity(j) + diffusivity(j + sa));
+        const double hi = 0.5 * (diffusivity(j + sd) + diffusivity(j + sa + sd));
         span[j] = face_diffusivity(g, d, c[d], lo, hi, 0.5 * (tke[j] + tke[j + sa]),
                                    0.5 * (tke[j + sd] + tke[j + sa + sd]), nu, set.k_eps);
       });
@@ -117,8 +116,8 @@ void GasSolver::assemble_momentum(int a, double dt) {
           gam_plus = c[d] < g.cells[d] ? rho * span[i] : 0.0;
           gam_minus = c[d] > 1 ? rho * span[i - sd] : 0.0;
         } else {
-          gam_plus = rho * edge_mean(i, d);
-          gam_minus = rho * edge_mean(i - sd, d);
+          gam_plus = rho * edge_mean(i, sd);
+          gam_minus = rho * edge_mean(i - sd, sd);
         }
       }
       net_out += f_plus + f_minus;
