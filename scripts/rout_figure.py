@@ -5,8 +5,8 @@
 
 writes DOCS/rout_t.png and DOCS/fig6_both_cases.png. The first reads the rout_t.csv that each
 stage's report writes (stage 1 in DOCS, stage 2 in DOCS/switches and DOCS/switches_top, stage
-3 in DOCS/combinations; a stage not yet run is left out) and draws one
-panel per stage. Variants whose R_out stays 0 share one grey line (their names are in the
+3 in DOCS/combinations, the single runs in DOCS/single; a stage not yet run is left out) and
+draws one panel per stage. Variants whose R_out stays 0 share one grey line (their names are in the
 stage's table.md), so that the legend lists those that move. The second is the paper's
 Fig. 6 for both cases: the shipped reading (single runs to 1 s, two-way, outlets on the top
 face) and the one reading that empties the box (stage 3, outlets low on the end walls, one-way,
@@ -24,7 +24,8 @@ from make_figures import PAPER_PLATEAUS, plt  # noqa: E402
 STAGES = [("", "Stage 1: the readings of the case"),
           ("switches", "Stage 2: one switch at a time (low outlets)"),
           ("switches_top", "Stage 2 on the top-face outlets"),
-          ("combinations", "Stage 3: Eq. 5 as printed, top face, combinations")]
+          ("combinations", "Stage 3: Eq. 5 as printed, top face, combinations"),
+          ("single", "Single runs: cells, parcels, the shipped reading to 1 s")]
 
 
 def read_series(path):
