@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The whole R_out study of docs/fidelity.md in one command, about 1 h 50 min on 2 cores:
+# The whole R_out study of docs/fidelity.md in one command, about 3 h alone on 2 cores:
 # stages 1, 2 (on both outlet readings) and 3 (scripts/study.sh, each committing its table as
 # variants finish), the single runs beside them (sweeps/single/, continued from their
 # checkpoints when interrupted), their table docs/fidelity/single/ and the figures
