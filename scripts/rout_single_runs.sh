@@ -41,9 +41,11 @@ options() {  # sets opts to NAME's options; fails for an unknown NAME
         --set 'output.times=[0.037]') ;;
     # Stage 2's two long switches on the top-face outlets (the shipped reading).
     alpha4_top_two_way)
-      opts=(--set particles.coarse_grain=4 --set time.t_end=0.3 --set 'output.times=[0.037, 0.1]') ;;
+      opts=(--set particles.coarse_grain=4 --set time.t_end=0.3
+        --set 'output.times=[0.037, 0.1]') ;;
     cells_2mm_top_two_way)
-      opts=(--set 'grid.cells=[100, 40, 40]' --set time.t_end=0.3 --set 'output.times=[0.037, 0.1]') ;;
+      opts=(--set 'grid.cells=[100, 40, 40]' --set time.t_end=0.3
+        --set 'output.times=[0.037, 0.1]') ;;
     # The shipped reading in both cases to 1 s (the Fig. 6 of docs/fidelity.md).
     shipped_case2_1s) opts=(--set time.t_end=1.0 --set 'output.times=[0.037, 0.1, 0.33]') ;;
     shipped_case1_1s)
